@@ -215,6 +215,44 @@ def variant_table(runs: dict[str, dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def implied_by_test(case, sim: dict[str, Any]) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+    """The position that the model test's nine MEAN tensions imply through the case's own line
+    model (:func:`engine.mooring.inverse.position_from_tensions`), and the bow offset there.
+
+    If the simulation's tensions match the test's but its bow offset does not, and the offset
+    at the tension-implied position is close to the simulation's, the gap is between the test's
+    offset and its tensions under the case's mooring data (fairleads, chain, tracked point:
+    none published), not in the environmental loads."""
+    from engine.mooring.inverse import position_from_tensions
+    from moorlab.analysis.static import solve_rest
+    from moorlab.analysis.translate import resolve_mooring
+
+    resolved = resolve_mooring(case)
+    counts = np.array([ln.count for ln in case.mooring.lines], dtype=float)
+    per_leg = np.array(MODEL_TEST["mean"]["tension_kN"]) * 1e3 / counts
+    mean = sim["summary"]["simulated_mean"]
+    start = [mean["x_m"], mean["y_m"], np.radians(mean["heading_deg"])]
+    got = position_from_tensions(resolved.system, per_leg, start)
+    rest = solve_rest(resolved)
+    bow = next(p for p in case.vessel.reported_points if p.name == "bow")
+
+    def offset(q: np.ndarray) -> float:
+        def at(r: np.ndarray) -> np.ndarray:
+            c, s = np.cos(r[2]), np.sin(r[2])
+            return np.array([r[0] + c * bow.x_m - s * bow.y_m, r[1] + s * bow.x_m + c * bow.y_m])
+
+        return float(np.hypot(*(at(q) - at(rest))))
+
+    q = got.position
+    return {
+        "x_m": float(q[0]),
+        "y_m": float(q[1]),
+        "heading_deg": float(np.degrees(q[2])),
+        "rms_tension_error": got.rms_relative_error,
+        "bow_offset_m": offset(q),
+    }
+
+
 def run(duration_s: float | None, seeds: list[int] | None, **switches: bool) -> dict[str, Any]:
     from moorlab.analysis import run_case
 
@@ -231,6 +269,7 @@ def run(duration_s: float | None, seeds: list[int] | None, **switches: bool) -> 
         for k in ("natural_periods_s", "static_mean", "simulated_mean", "line_damping", "dt_s")
     }
     sim["warnings"] = result.summary["warnings"]
+    sim["implied_by_test"] = implied_by_test(case, sim)
     return sim
 
 
@@ -248,6 +287,17 @@ def main(argv: list[str] | None = None) -> int:
         f"dt {base['summary']['dt_s']:g} s, wall {base['wall_time_s']:.1f} s"
     )
     print(table(base, err))
+    imp, mean = base["implied_by_test"], base["summary"]["simulated_mean"]
+    print(
+        "\nposition implied by the test's mean tensions (the case's line model, least squares, "
+        f"rms tension error {100 * imp['rms_tension_error']:.1f} %):\n"
+        f"  X {imp['x_m']:.1f} m, Y {imp['y_m']:.1f} m, heading {imp['heading_deg']:.1f} deg; "
+        f"bow offset there {imp['bow_offset_m']:.1f} m "
+        f"(test {MODEL_TEST['mean']['bow_offset_m']} m)"
+        f"\n  simulated mean: X {mean['x_m']:.1f} m, Y {mean['y_m']:.1f} m, heading "
+        f"{mean['heading_deg']:.1f} deg; bow offset {base['mean']['bow_offset_m']:.1f} m, "
+        f"{100 * (base['mean']['bow_offset_m'] / imp['bow_offset_m'] - 1):+.0f} % of the implied"
+    )
     out: dict[str, Any] = {"base": base, "errors": err}
     if args.variants:
         runs = {"base": base}

@@ -55,6 +55,13 @@ def test_short_comparison_table() -> None:
     assert err["mean"]["yaw_deg_error"] == pytest.approx(
         sim["mean"]["yaw_deg"] - t.MODEL_TEST["mean"]["yaw_deg"]
     )
+    # the model test's own mean tensions, through the case's line model, imply a position whose
+    # bow offset is far below the measured 42.2 m (about 29 m): the offset gap is between the
+    # test's offset and its tensions under the (unpublished) mooring data, not in the loads
+    imp = sim["implied_by_test"]
+    assert imp["rms_tension_error"] < 0.05
+    assert imp["bow_offset_m"] < 0.8 * 42.2
+    assert abs(sim["mean"]["bow_offset_m"] / imp["bow_offset_m"] - 1) < 0.25
     assert set(err["targets"]) >= {"mean bow offset within 15 %", "mean yaw within 3 deg"}
 
 
