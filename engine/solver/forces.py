@@ -15,7 +15,8 @@ Terms (module :mod:`engine.solver.simulate` states the equations):
 - ``wind``: the same with the relative wind (gust speed series times the mean direction);
 - ``drift``: Aranha's linearised drift (:func:`engine.loads.drift_force_linear`) at the
   instantaneous relative wave heading with the CURRENT part of the relative velocity, plus
-  the slow-drift fluctuation series; ``drift_damping``: its body-velocity part;
+  the slow-drift fluctuation series (at the reference heading, plus its heading derivative
+  times the heading change when it has 6 rows); ``drift_damping``: its body-velocity part;
 - ``line_damping``, ``linear_damping`` (on the velocity relative to the current), ``external``.
 """
 
@@ -140,6 +141,7 @@ class ForceModel:
     line_damping: FloatArray | None  # (3, 3, n_batch): one matrix per member
     linear_damping: FloatArray | None
     external_body: bool
+    slow_psi_ref: float = 0.0  # heading (rad) of the slow-drift series; see ``forces``
 
     def forces(
         self,
@@ -180,6 +182,8 @@ class ForceModel:
             out["wind"] = ramp * _table_loads(
                 self.wind_tab, gust * (wx * c + wy * s) - u, gust * (wy * c - wx * s) - v
             )
+        if slow is not None and slow.shape[0] == 6:  # slow drift linear in the heading
+            slow = slow[:3] + (self.slow_psi_ref - psi) * slow[3:]
         if self.drift_tab is not None:
             b = self.drift_dirs.reshape((-1,) + (1,) * psi.ndim) - psi  # (n_d, *S)
             n_g = self.drift_tab.shape[1]

@@ -137,7 +137,13 @@ class WaveModel:
         (default: long-crested along ``components.direction[0, 0]``).
     slow_drift : 'newman' or 'none'
         Slow-drift fluctuation about the mean: Newman's arithmetic rule (synthesised before the
-        loop at the reference heading) or none.
+        loop) or none.
+    slow_drift_heading : 'linear' or 'reference'
+        'linear' (default): the slow drift follows the instantaneous LF heading to first order,
+        ``F(t, psi) = F(t, psi_ref) + (psi_ref - psi) dF/dbeta(t)``, where ``dF/dbeta`` is the
+        Newman slow drift of the heading derivative of the drift coefficients (exact for the
+        arithmetic rule, which is linear in them); error O((psi - psi_ref)^2). 'reference':
+        synthesised at the reference heading only (cheaper: 4 instead of 7 harmonic sums).
     wave_drift_damping : bool
         Keep the velocity terms of Aranha's formula (wave drift damping); False keeps only the
         current-modified mean drift.
@@ -150,6 +156,7 @@ class WaveModel:
     directions: FloatArray | None = None
     weights: FloatArray | None = None
     slow_drift: Literal["newman", "none"] = "newman"
+    slow_drift_heading: Literal["linear", "reference"] = "linear"
     wave_drift_damping: bool = True
 
 

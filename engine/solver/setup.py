@@ -28,6 +28,9 @@ from engine.solver.problem import FlowLoadModel, TimeDomainProblem
 
 FloatArray = NDArray[np.float64]
 TABLE_LINE_CELLS = 4096
+#: Half-step of the central difference of the drift coefficients in heading (rad): small beside
+#: the curvature scale of a hull's drift in heading (tens of degrees), large beside rounding.
+SLOW_DRIFT_DBETA_RAD = math.radians(1.0)
 RK4_LIMIT = 2.5  # |lambda dt| allowed: a margin under RK4's imaginary-axis limit 2.83
 
 
@@ -164,6 +167,7 @@ def build_force_model(problem: TimeDomainProblem, line_damping: FloatArray | Non
         line_damping=line_damping,
         linear_damping=lin,
         external_body=ext is not None and ext.frame == "body",
+        slow_psi_ref=float(q_ref[2]),
     )
 
 
@@ -247,8 +251,10 @@ def series(
     problem: TimeDomainProblem, t_half: FloatArray, q_ref: FloatArray
 ) -> dict[str, FloatArray | None]:
     """State-independent series on the half-step grid: gust (n_h, B), slow drift (n_h, 3, B)
-    in body axes at the reference heading (its realisation mean removed: the mean comes from
-    the Aranha table at the instantaneous heading), external force (n_h, 3, 1)."""
+    in body axes at the reference heading, followed for ``slow_drift_heading='linear'`` by its
+    heading derivative d/dbeta (3 more rows: (n_h, 6, B)); each with its realisation mean
+    removed (the mean comes from the Aranha table at the instantaneous heading); external force
+    (n_h, 3, 1)."""
     p, n_b = problem, problem.n_batch
     dh = float(t_half[1] - t_half[0])
     out: dict[str, FloatArray | None] = {"gust": None, "slow": None, "ext": None}
@@ -280,19 +286,26 @@ def series(
             raise EngineInputError(
                 f"waves.components has {comp.n_seeds} rows; the batch has {n_b} members"
             )
+        if w.slow_drift_heading not in ("linear", "reference"):
+            raise EngineInputError(
+                f"waves.slow_drift_heading must be 'linear' or 'reference', "
+                f"got {w.slow_drift_heading!r}"
+            )
+        linear = w.slow_drift_heading == "linear"
         phase = wave_phase_at(comp, q_ref)
-        total = np.zeros((n_b, t_half.size, 3))
+        total = np.zeros((n_b, t_half.size, 6 if linear else 3))
         for d in np.unique(comp.direction[0]):
             sel = comp.direction[0] == d
+            om = comp.omega[:, sel]
             beta = d - q_ref[2]
-            diag = np.asarray(w.drift(comp.omega[:, sel], np.full(comp.omega[:, sel].shape, beta)))
+            diag = np.asarray(w.drift(om, np.full(om.shape, beta)))
+            if linear:  # and the heading derivative, by central differences
+                h = SLOW_DRIFT_DBETA_RAD
+                hi = np.asarray(w.drift(om, np.full(om.shape, beta + h)))
+                lo = np.asarray(w.drift(om, np.full(om.shape, beta - h)))
+                diag = np.concatenate([diag, (hi - lo) / (2.0 * h)], axis=-1)
             f = slow_drift_newman(
-                comp.omega[:, sel],
-                comp.amplitude[:, sel],
-                phase[:, sel],
-                diag,
-                dt=dh,
-                n_t=t_half.size,
+                om, comp.amplitude[:, sel], phase[:, sel], diag, dt=dh, n_t=t_half.size
             )
             mean = np.einsum("sn,snk->sk", comp.amplitude[:, sel] ** 2, diag)
             total += f - mean[:, None, :]

@@ -44,7 +44,8 @@ assumptions:
     wind from fans is close to steady. The speed 30.2 m/s is taken at 10 m (full scale)."
   - "Waves: ITTC two-parameter (Bretschneider) spectrum, long-crested, 200 components per seed
     with random frequencies in bins between 0.5 and 3.1 omega_p (the database's 1.6 rad/s)."
-  - "Slow drift by Newman's approximation from the database's mean drift; wave drift damping and
+  - "Slow drift by Newman's approximation from the database's mean drift, following the heading
+    to first order (its heading derivative series); wave drift damping and
     wave-current interaction by Aranha's formula (the paper's eqs. 5-7)."
   - "Line damping by Huse's quasi-static method (the Nishimoto-Aranha form of the paper is not
     published): C_D 2.4 on the chain diameter, linearised for a 5 m low-frequency amplitude at the
