@@ -53,7 +53,9 @@ Reference (:func:`slow_drift_reference`): (1) literally, P cos - Q sin over all 
 
 Headings. The QTF is taken at ONE relative heading per synthesis (e.g. the mean relative
 heading of the sea, interpolated with :func:`qtf_at_heading`), because the slow-drift force is
-synthesised before the time loop. A spread sea is synthesised per direction with that
+synthesised before the time loop (the time-domain solver adds the series of the QTF's heading
+derivative, so that its slow drift follows the instantaneous heading to first order:
+:func:`engine.solver.setup.slow_drift_series`). A spread sea is synthesised per direction with that
 direction's QTF and the results summed; pairs of components from different directions are not
 coupled (this needs bi-directional QTFs, not supported).
 

@@ -12,7 +12,7 @@ simulate` turns them into a :class:`engine.solver.result.TimeDomainResult`.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -26,6 +26,9 @@ from engine.loads.drift_damping import DriftCurrentTable, DriftFunction
 from engine.mooring.system import MooringSystem
 from engine.solver.wave_frequency import RaoFunction
 from engine.vessel.rigid_body import VesselInertia
+
+#: (omega (B, N) rad/s, relative heading rad) -> QTF (B, N, N, 3) complex, N/m^2 and N m/m^2.
+QtfFunction = Callable[[NDArray[np.float64], float], NDArray[np.complex128]]
 
 FloatArray = NDArray[np.float64]
 
@@ -135,9 +138,15 @@ class WaveModel:
         drift and wave drift damping (built from ``drift`` and the spectrum by the caller).
     directions, weights : (n_d,) the directions (rad, earth) and weights of the spread sea
         (default: long-crested along ``components.direction[0, 0]``).
-    slow_drift : 'newman' or 'none'
-        Slow-drift fluctuation about the mean: Newman's arithmetic rule (synthesised before the
-        loop) or none.
+    qtf : callable (omega, beta) -> (B, N, N, 3) complex, or None
+        Full difference-frequency QTF at the components' frequencies ``omega`` (B, N) for the
+        relative heading ``beta`` (rad), Hermitian in its two frequency axes, convention (1)
+        of :mod:`engine.loads.slow_drift` (e.g. ``qtf_at_frequencies(db.omega,
+        qtf_at_heading(db.headings, db.qtf_diff, beta), omega)``); needed for 'full_qtf'.
+    slow_drift : 'newman', 'full_qtf' or 'none'
+        Slow-drift fluctuation about the mean, synthesised before the loop: Newman's
+        arithmetic rule from ``drift`` (O(N) per time), the full QTF ``qtf`` (all pairs,
+        :func:`engine.loads.slow_drift_direct`, O(N^2) per time), or none.
     slow_drift_heading : 'linear' or 'reference'
         'linear' (default): the slow drift follows the instantaneous LF heading to first order,
         ``F(t, psi) = F(t, psi_ref) + (psi_ref - psi) dF/dbeta(t)``, where ``dF/dbeta`` is the
@@ -152,10 +161,11 @@ class WaveModel:
     components: WaveComponents
     rao: RaoFunction | None = None
     drift: DriftFunction | None = None
+    qtf: QtfFunction | None = None
     drift_table: DriftCurrentTable | None = None
     directions: FloatArray | None = None
     weights: FloatArray | None = None
-    slow_drift: Literal["newman", "none"] = "newman"
+    slow_drift: Literal["newman", "full_qtf", "none"] = "newman"
     slow_drift_heading: Literal["linear", "reference"] = "linear"
     wave_drift_damping: bool = True
 

@@ -19,12 +19,12 @@ from engine.environment.wind import wind_speed_series
 from engine.errors import EngineInputError
 from engine.loads.coefficients import coefficient_table
 from engine.loads.current import TankerHull, leite_coefficients
-from engine.loads.slow_drift import slow_drift_newman
+from engine.loads.slow_drift import slow_drift_direct, slow_drift_newman
 from engine.mooring.line import LineSpec
 from engine.mooring.system import MooringSystem, TableLine, mooring_loads, stiffness_matrix
 from engine.mooring.tables import build_line_table
 from engine.solver.forces import ForceModel, LoopMooring, drift_table_array, periodic_table
-from engine.solver.problem import FlowLoadModel, TimeDomainProblem
+from engine.solver.problem import FlowLoadModel, TimeDomainProblem, WaveModel
 
 FloatArray = NDArray[np.float64]
 TABLE_LINE_CELLS = 4096
@@ -256,7 +256,6 @@ def series(
     removed (the mean comes from the Aranha table at the instantaneous heading); external force
     (n_h, 3, 1)."""
     p, n_b = problem, problem.n_batch
-    dh = float(t_half[1] - t_half[0])
     out: dict[str, FloatArray | None] = {"gust": None, "slow": None, "ext": None}
     if p.wind is not None:
         g = p.wind.gust
@@ -280,36 +279,13 @@ def series(
             )
             out["gust"] = np.ascontiguousarray(u.T)
     w = p.waves
-    if w is not None and w.drift is not None and w.slow_drift == "newman":
-        comp = w.components
-        if comp.n_seeds != n_b:
-            raise EngineInputError(
-                f"waves.components has {comp.n_seeds} rows; the batch has {n_b} members"
-            )
-        if w.slow_drift_heading not in ("linear", "reference"):
-            raise EngineInputError(
-                f"waves.slow_drift_heading must be 'linear' or 'reference', "
-                f"got {w.slow_drift_heading!r}"
-            )
-        linear = w.slow_drift_heading == "linear"
-        phase = wave_phase_at(comp, q_ref)
-        total = np.zeros((n_b, t_half.size, 6 if linear else 3))
-        for d in np.unique(comp.direction[0]):
-            sel = comp.direction[0] == d
-            om = comp.omega[:, sel]
-            beta = d - q_ref[2]
-            diag = np.asarray(w.drift(om, np.full(om.shape, beta)))
-            if linear:  # and the heading derivative, by central differences
-                h = SLOW_DRIFT_DBETA_RAD
-                hi = np.asarray(w.drift(om, np.full(om.shape, beta + h)))
-                lo = np.asarray(w.drift(om, np.full(om.shape, beta - h)))
-                diag = np.concatenate([diag, (hi - lo) / (2.0 * h)], axis=-1)
-            f = slow_drift_newman(
-                om, comp.amplitude[:, sel], phase[:, sel], diag, dt=dh, n_t=t_half.size
-            )
-            mean = np.einsum("sn,snk->sk", comp.amplitude[:, sel] ** 2, diag)
-            total += f - mean[:, None, :]
-        out["slow"] = np.ascontiguousarray(np.transpose(total, (1, 2, 0)))
+    # Newman without drift coefficients: no drift forces at all (e.g. RAO motion only)
+    if (
+        w is not None
+        and w.slow_drift != "none"
+        and not (w.slow_drift == "newman" and w.drift is None)
+    ):
+        out["slow"] = slow_drift_series(w, n_b, t_half, q_ref)
     ext = p.external_force
     if ext is not None:
         tt = np.asarray(ext.times_s, float)
@@ -320,6 +296,78 @@ def series(
             :, :, None
         ]
     return out
+
+
+def slow_drift_series(w: WaveModel, n_b: int, t_half: FloatArray, q_ref: FloatArray) -> FloatArray:
+    """Slow drift (n_h, 3 or 6, B) in body axes at the reference heading (and its heading
+    derivative: rows 3-5 for ``slow_drift_heading='linear'``), realisation mean removed.
+
+    Newman (arithmetic rule, from ``w.drift``) or the full QTF (``w.qtf``, all pairs of
+    components, :func:`engine.loads.slow_drift_direct`, one member at a time so that a member's
+    series does not depend on the batch). The heading derivative is the slow drift of the
+    central difference of the coefficients in heading (both syntheses are linear in them)."""
+    if w.slow_drift not in ("newman", "full_qtf"):
+        raise EngineInputError(
+            f"waves.slow_drift must be 'newman', 'full_qtf' or 'none', got {w.slow_drift!r}"
+        )
+    if w.slow_drift_heading not in ("linear", "reference"):
+        raise EngineInputError(
+            f"waves.slow_drift_heading must be 'linear' or 'reference', "
+            f"got {w.slow_drift_heading!r}"
+        )
+    full = w.slow_drift == "full_qtf"
+    if (w.qtf if full else w.drift) is None:
+        need = "waves.qtf (a full QTF function)" if full else "waves.drift"
+        raise EngineInputError(f"slow_drift {w.slow_drift!r} needs {need}")
+    comp = w.components
+    if comp.n_seeds != n_b:
+        raise EngineInputError(
+            f"waves.components has {comp.n_seeds} rows; the batch has {n_b} members"
+        )
+    linear = w.slow_drift_heading == "linear"
+    h = SLOW_DRIFT_DBETA_RAD
+    phase = wave_phase_at(comp, q_ref)
+    dh = float(t_half[1] - t_half[0])
+    total = np.zeros((n_b, t_half.size, 6 if linear else 3))
+    for d in np.unique(comp.direction[0]):
+        sel = comp.direction[0] == d
+        om, amp, ph = comp.omega[:, sel], comp.amplitude[:, sel], phase[:, sel]
+        beta = d - q_ref[2]
+        if full:
+            assert w.qtf is not None
+            qtf = w.qtf
+            tq = np.asarray(qtf(om, beta))
+            if tq.shape != om.shape + (om.shape[1], 3):
+                raise EngineInputError(
+                    f"waves.qtf(omega, beta) must return shape {om.shape + (om.shape[1], 3)}, "
+                    f"got {tq.shape}"
+                )
+            if linear:
+                tq = np.concatenate(
+                    [tq, (np.asarray(qtf(om, beta + h)) - np.asarray(qtf(om, beta - h))) / (2 * h)],
+                    axis=-1,
+                )
+            f = np.concatenate(
+                [
+                    slow_drift_direct(om[b], amp[b : b + 1], ph[b : b + 1], tq[b], t_half)
+                    for b in range(n_b)
+                ]
+            )
+            mean = np.einsum(
+                "sn,snk->sk", amp**2, np.diagonal(tq, axis1=1, axis2=2).real.transpose(0, 2, 1)
+            )
+        else:
+            assert w.drift is not None
+            drift = w.drift
+            diag = np.asarray(drift(om, np.full(om.shape, beta)))
+            if linear:
+                hi = np.asarray(drift(om, np.full(om.shape, beta + h)))
+                lo = np.asarray(drift(om, np.full(om.shape, beta - h)))
+                diag = np.concatenate([diag, (hi - lo) / (2.0 * h)], axis=-1)
+            f = slow_drift_newman(om, amp, ph, diag, dt=dh, n_t=t_half.size)
+            mean = np.einsum("sn,snk->sk", amp**2, diag)
+        total += f - mean[:, None, :]
+    return np.ascontiguousarray(np.transpose(total, (1, 2, 0)))
 
 
 def wave_phase_at(comp: WaveComponents, q_ref: FloatArray) -> FloatArray:

@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 import td_fixture
 
+from engine.errors import EngineInputError
+from engine.loads.slow_drift import newman_qtf
 from engine.solver.setup import build_force_model, series
 
 
@@ -58,3 +60,52 @@ def test_force_model_applies_the_heading_change():
     without, _ = model.forces(y, 1.0, np.full(1, 12.0), slow6[:3], None)
     expect = (model.slow_psi_ref - y[2]) * slow6[3:]
     assert np.allclose(with_lin["drift"] - without["drift"], expect, rtol=1e-12, atol=1e-6)
+
+
+def full_qtf_problem(mode: str, *, qtf=None):
+    p = td_fixture.problem([7, 8])
+    if qtf is None:
+
+        def qtf(om, beta):  # Newman's arithmetic rule written out as a full QTF
+            return newman_qtf(td_fixture.drift(om, np.full(om.shape, beta)))
+
+    waves = dataclasses.replace(p.waves, slow_drift="full_qtf", qtf=qtf, slow_drift_heading=mode)
+    return dataclasses.replace(p, waves=waves)
+
+
+@pytest.mark.parametrize("mode", ["reference", "linear"])
+def test_full_qtf_of_newmans_rule_equals_the_newman_series(mode):
+    t_half = 0.5 * np.arange(1601, dtype=float)
+    q_ref = np.array([0.0, 0.0, 0.05])
+    full = series(full_qtf_problem(mode), t_half, q_ref)["slow"]
+    p = td_fixture.problem([7, 8])
+    newman = series(
+        dataclasses.replace(p, waves=dataclasses.replace(p.waves, slow_drift_heading=mode)),
+        t_half,
+        q_ref,
+    )["slow"]
+    assert full.shape == newman.shape == (t_half.size, 6 if mode == "linear" else 3, 2)
+    scale = np.max(np.abs(newman), axis=(0, 2), keepdims=True)
+    assert np.max(np.abs(full - newman) / scale) < 1e-9
+
+
+def test_full_qtf_with_an_off_diagonal_part_differs_from_newman_and_keeps_its_mean_out():
+    def qtf(om, beta):  # Newman plus an imaginary, Hermitian part: changes the fluctuation only
+        t = newman_qtf(td_fixture.drift(om, np.full(om.shape, beta)))
+        dw = om[:, :, None] - om[:, None, :]
+        return t + 1j * 2e3 * np.sin(dw * 40.0)[..., None] * np.array([1.0, 1.0, 1e5])
+
+    t_half = 0.5 * np.arange(1601, dtype=float)
+    q_ref = np.zeros(3)
+    full = series(full_qtf_problem("reference", qtf=qtf), t_half, q_ref)["slow"]
+    newman = series(full_qtf_problem("reference"), t_half, q_ref)["slow"]
+    assert np.max(np.abs(full - newman)) > 1e-3 * np.max(np.abs(newman))
+    # the synthesis removes the realisation mean sum a_i^2 T_ii: the series is a fluctuation
+    assert np.all(np.abs(full.mean(axis=0)) < 0.2 * full.std(axis=0))
+
+
+def test_full_qtf_without_a_qtf_is_an_error():
+    p = td_fixture.problem([7])
+    waves = dataclasses.replace(p.waves, slow_drift="full_qtf")
+    with pytest.raises(EngineInputError, match="waves.qtf"):
+        series(dataclasses.replace(p, waves=waves), 0.5 * np.arange(11.0), np.zeros(3))
