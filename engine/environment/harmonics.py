@@ -225,13 +225,15 @@ def _direct_sum(
     out: FloatArray,
     max_chunk_bytes: int,
 ) -> None:
+    # One seed at a time with a time chunk set by one seed's size: a seed's matrix products
+    # (and so its rounding) are the same whatever batch it is in.
     n_seeds, n_points, n_c = coeff.shape
-    per_time = n_seeds * (24 * n_c + 16 * n_points)
-    chunk = max(1, int(max_chunk_bytes // per_time))
-    for i0 in range(0, t.size, chunk):
-        tc = t[i0 : i0 + chunk]
-        phasor = _unit_phasor(omega, tc)  # (S, C, L)
-        out[:, :, i0 : i0 + tc.size] = np.matmul(coeff, phasor).real
+    chunk = max(1, int(max_chunk_bytes // (24 * n_c + 16 * n_points)))
+    for s in range(n_seeds):
+        for i0 in range(0, t.size, chunk):
+            tc = t[i0 : i0 + chunk]
+            phasor = _unit_phasor(omega[s], tc)  # (C, L)
+            out[s, :, i0 : i0 + tc.size] = np.matmul(coeff[s], phasor).real
 
 
 def _block_plan(

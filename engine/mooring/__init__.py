@@ -37,7 +37,15 @@ from engine.mooring.system import (
     stiffness_fd,
     stiffness_matrix,
 )
-from engine.mooring.tables import LineTable, LineTableSet, TableLookup, build_line_table
+from engine.mooring.tables import (
+    LineTable,
+    LineTableSet,
+    TableLookup,
+    build_lattice_table,
+    build_line_table,
+    fit_lattice_spacing,
+    refine_lattice_table,
+)
 
 __all__ = [
     # catenary, line, profile, tables
@@ -50,7 +58,10 @@ __all__ = [
     "LineTableSet",
     "Segment",
     "TableLookup",
+    "build_lattice_table",
     "build_line_table",
+    "fit_lattice_spacing",
+    "refine_lattice_table",
     "hanging_length",
     "line_profile",
     "solve_catenary",

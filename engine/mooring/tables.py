@@ -17,6 +17,7 @@ References
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, fields
 
@@ -229,6 +230,30 @@ def _error(table: LineTable, spec: LineSpec, x: NDArray, z: NDArray) -> float:
     return float(np.max(err / scale))
 
 
+def _grid_errors(
+    table: LineTable, spec: LineSpec, xs: FloatArray, zs: FloatArray, n_check: int
+) -> tuple[float, float, float]:
+    """Errors of a table with nodes xs, zs (m): in x with z on its nodes, in z with x on its
+    nodes, then both off the grid, at ``n_check`` points each of a golden-ratio sequence."""
+    nx, nz = xs.size, zs.size
+    x_lo, x_hi, z_lo, z_hi = xs[0], xs[-1], zs[0], zs[-1]
+    k = np.arange(1, n_check + 1)
+    u_x, u_z = (k * _GOLDEN) % 1.0, (k * _GOLDEN * _GOLDEN + 0.5) % 1.0
+    px = x_lo + u_x * (x_hi - x_lo)
+    ex = _error(table, spec, px, zs[(k % nz)])
+    ez = 0.0 if nz == 1 else _error(table, spec, xs[k % nx], z_lo + u_z * (z_hi - z_lo))
+    both = _error(table, spec, px, z_lo + u_z * (z_hi - z_lo))
+    return ex, ez, both
+
+
+def _refinement(ex: float, ez: float, rtol: float, nz: int) -> tuple[bool, bool]:
+    """Whether to refine x and z: the direction whose error exceeds half of rtol (both when
+    both do or neither does)."""
+    refine_x = ex > 0.5 * rtol or ez <= 0.5 * rtol
+    refine_z = nz > 1 and (ez > 0.5 * rtol or ex <= 0.5 * rtol)
+    return refine_x, refine_z
+
+
 def build_line_table(
     line: LineSpec | Segment | Mapping[str, float],
     x_range: tuple[float, float],
@@ -276,21 +301,14 @@ def build_line_table(
             f"z_max (m); got x_range={x_range}, z_range={z_range}"
         )
     nz = 1 if z_hi == z_lo else max(nz, 2)
-    k = np.arange(1, n_check + 1)
-    u_x, u_z = (k * _GOLDEN) % 1.0, (k * _GOLDEN * _GOLDEN + 0.5) % 1.0
     while True:
         xs, zs = np.linspace(x_lo, x_hi, nx), np.linspace(z_lo, z_hi, nz)
         table = LineTable(x_lo, x_hi, z_lo, z_hi, nx, nz, _grid_nodes(spec, xs, zs), np.nan, 0)
-        # x error with z on its nodes, z error with x on its nodes, then both off the grid.
-        px = x_lo + u_x * (x_hi - x_lo)
-        ex = _error(table, spec, px, zs[(k % nz)])
-        ez = 0.0 if nz == 1 else _error(table, spec, xs[k % nx], z_lo + u_z * (z_hi - z_lo))
-        both = _error(table, spec, px, z_lo + u_z * (z_hi - z_lo))
+        ex, ez, both = _grid_errors(table, spec, xs, zs, n_check)
         err = max(ex, ez, both)
         if err <= rtol:
             return LineTable(x_lo, x_hi, z_lo, z_hi, nx, nz, table.nodes, err, 3 * n_check)
-        refine_x = ex > 0.5 * rtol or ez <= 0.5 * rtol
-        refine_z = nz > 1 and (ez > 0.5 * rtol or ex <= 0.5 * rtol)
+        refine_x, refine_z = _refinement(ex, ez, rtol, nz)
         new_nx = 2 * nx - 1 if refine_x else nx
         new_nz = 2 * nz - 1 if refine_z else nz
         if new_nx * new_nz > max_nodes:
@@ -302,6 +320,226 @@ def build_line_table(
                 )
             return LineTable(x_lo, x_hi, z_lo, z_hi, nx, nz, table.nodes, err, 3 * n_check)
         nx, nz = new_nx, new_nz
+
+
+def is_dyadic(step: float) -> bool:
+    """True for a positive power of two (``2**p`` for an integer p, negative p allowed)."""
+    return math.isfinite(step) and step > 0 and math.frexp(step)[0] == 0.5
+
+
+def lattice_indices(lo: float, hi: float, step: float, margin: int = 1) -> tuple[int, int]:
+    """First and last index i of the lattice nodes ``i * step`` (m) that cover [lo, hi] with
+    ``margin`` nodes beyond each end (at least one interval; never below node 0)."""
+    i0 = max(math.floor(lo / step) - margin, 0)
+    i1 = max(math.ceil(hi / step) + margin, i0 + 1)
+    return i0, i1
+
+
+def _lattice_table(
+    spec: LineSpec,
+    x_range: tuple[float, float],
+    z_range: float | tuple[float, float],
+    dx: float,
+    dz: float,
+    margin: int,
+    max_nodes: int,
+    n_check: int,
+) -> tuple[LineTable, float, float, float]:
+    """The lattice table and its errors (x, z, both); see `build_lattice_table`."""
+    if not is_dyadic(dx):
+        raise EngineInputError(f"lattice spacing dx must be a power of two (m); got {dx!r}")
+    z_pair = np.atleast_1d(np.asarray(z_range, dtype=float))
+    z_lo, z_hi = float(z_pair[0]), float(z_pair[-1])
+    x_lo, x_hi = (float(v) for v in x_range)
+    if not (0 <= x_lo <= x_hi) or not (0 <= z_lo <= z_hi):
+        raise EngineInputError(
+            f"build_lattice_table needs 0 <= x_min <= x_max and 0 <= z_min <= z_max (m); got "
+            f"x_range={x_range}, z_range={z_range}"
+        )
+    i0, i1 = lattice_indices(x_lo, x_hi, dx, margin)
+    xs = dx * np.arange(i0, i1 + 1, dtype=np.float64)
+    if z_hi == z_lo:
+        zs = np.array([z_lo])
+    else:
+        if not is_dyadic(dz):
+            raise EngineInputError(f"lattice spacing dz must be a power of two (m); got {dz!r}")
+        j0, j1 = lattice_indices(z_lo, z_hi, dz, margin)
+        zs = dz * np.arange(j0, j1 + 1, dtype=np.float64)
+    nx, nz = xs.size, zs.size
+    if nx * nz > max_nodes:
+        raise ConvergenceError(
+            f"a lattice table of {nx} x {nz} nodes (dx {dx:g} m, dz {dz:g} m over x "
+            f"{x_lo:g}-{x_hi:g} m, z {z_lo:g}-{z_hi:g} m) exceeds max_nodes={max_nodes}; "
+            "raise max_nodes, loosen rtol or narrow the ranges"
+        )
+    table = LineTable(xs[0], xs[-1], zs[0], zs[-1], nx, nz, _grid_nodes(spec, xs, zs), np.nan, 0)
+    if table.dx != dx or (nz > 1 and table.dz != dz):
+        raise EngineInputError(
+            f"lattice spacing dx {dx!r} m, dz {dz!r} m is not exact over x {xs[-1]:g} m, z "
+            f"{zs[-1]:g} m (spans too large for the spacing); use a coarser spacing"
+        )
+    ex, ez, both = _grid_errors(table, spec, xs, zs, n_check)
+    err = max(ex, ez, both)
+    checked = LineTable(xs[0], xs[-1], zs[0], zs[-1], nx, nz, table.nodes, err, 3 * n_check)
+    return checked, ex, ez, both
+
+
+def build_lattice_table(
+    line: LineSpec | Segment | Mapping[str, float],
+    x_range: tuple[float, float],
+    z_range: float | tuple[float, float],
+    dx: float,
+    dz: float = 1.0,
+    *,
+    margin_nodes: int = 1,
+    max_nodes: int = 2_000_000,
+    n_check: int = 2000,
+) -> LineTable:
+    """Tabulate a line on the fixed lattice ``(i dx, j dz)`` over the nodes covering a range.
+
+    Parameters
+    ----------
+    line : LineSpec, Segment or mapping
+        As `build_line_table`.
+    x_range : (float, float)
+        Spans to cover, m (``0 <= x_min <= x_max``).
+    z_range : float or (float, float)
+        Heights to cover, m; one value (or equal ends) gives a table in x only at that height.
+    dx, dz : float
+        Lattice spacings, m: powers of two (``2**p``); dz is unused for a single height.
+    margin_nodes : int
+        Lattice nodes added beyond each end of the ranges (not below 0), so that every point
+        of the ranges lies strictly inside the table.
+    max_nodes : int
+        A larger lattice raises `ConvergenceError`.
+    n_check : int
+        Off-grid check points (as `build_line_table`); the measured error is
+        ``max_rel_error``; the table is returned whatever it is.
+
+    Returns
+    -------
+    LineTable
+        ``x_min``, ``z_min`` integer multiples of dx, dz and ``table.dx == dx``,
+        ``table.dz == dz`` exactly.
+
+    Notes
+    -----
+    Why tables over different ranges of one lattice interpolate bit-identically at a point
+    (x, z) inside both: a node's values come from `solve_line` at the same (x, z), which solves
+    each point on its own, and a cell's coefficients from its two nodes and dx only. In the
+    look-up, ``x - x_min`` is exact (Sterbenz-like: for ``0 <= x_min <= x`` with x_min a multiple
+    of dx >= ulp(x), the difference is a multiple of ulp(x) not above x) and the product with
+    ``1/dx = 2**-p`` is exact, so ``f = (x - x_min)/dx`` differs between the tables by an exact
+    integer, the cell index by that integer, and the local coordinate ``f - floor(f)`` (exact) not
+    at all; likewise in z.
+    """
+    table, *_ = _lattice_table(
+        _as_spec(line), x_range, z_range, dx, dz, margin_nodes, max_nodes, n_check
+    )
+    return table
+
+
+def _refine_lattice(
+    spec: LineSpec,
+    x_range: tuple[float, float],
+    z_range: float | tuple[float, float],
+    dx: float,
+    dz: float,
+    rtol: float,
+    margin: int,
+    max_nodes: int,
+    n_check: int,
+) -> tuple[LineTable, bool]:
+    """Halve dx and/or dz (as `build_line_table` refines) until the lattice table meets rtol;
+    the last table and whether it does."""
+    while True:
+        table, ex, ez, _ = _lattice_table(
+            spec, x_range, z_range, dx, dz, margin, max_nodes, n_check
+        )
+        if table.max_rel_error <= rtol:
+            return table, True
+        refine_x, refine_z = _refinement(ex, ez, rtol, table.nz)
+        grow = (2 if refine_x else 1) * (2 if refine_z else 1)
+        if table.nx * table.nz * grow > max_nodes:
+            return table, False
+        dx = 0.5 * dx if refine_x else dx
+        dz = 0.5 * dz if refine_z else dz
+
+
+def refine_lattice_table(
+    line: LineSpec | Segment | Mapping[str, float],
+    x_range: tuple[float, float],
+    z_range: float | tuple[float, float],
+    dx: float,
+    dz: float,
+    rtol: float,
+    *,
+    margin_nodes: int = 1,
+    max_nodes: int = 2_000_000,
+    n_check: int = 2000,
+) -> LineTable:
+    """`build_lattice_table` at dx, dz, then on the lattice halved in x and/or z (as
+    `build_line_table` refines) until its measured error meets ``rtol`` or the next table would
+    pass ``max_nodes``; the last table is returned (compare its ``max_rel_error`` with rtol)."""
+    table, _ = _refine_lattice(
+        _as_spec(line), x_range, z_range, dx, dz, rtol, margin_nodes, max_nodes, n_check
+    )
+    return table
+
+
+def fit_lattice_spacing(
+    line: LineSpec | Segment | Mapping[str, float],
+    x_range: tuple[float, float],
+    z_range: float | tuple[float, float],
+    rtol: float = 1e-3,
+    *,
+    nx: int = 65,
+    nz: int = 3,
+    max_nodes: int = 2_000_000,
+    n_check: int = 2000,
+    strict: bool = True,
+) -> LineTable:
+    """The coarsest dyadic lattice whose table over a reference rectangle meets ``rtol``.
+
+    Starts from spacings ``2**floor(log2(range / (n - 1)))`` (n = nx, nz nodes over the ranges)
+    and halves dx and/or dz as `build_line_table` refines (the direction whose error exceeds
+    half of rtol), measuring the lattice table over the rectangle (no margin nodes) each time.
+
+    Parameters
+    ----------
+    line, x_range, z_range, rtol, max_nodes, n_check, strict
+        As `build_line_table` (x_range must have x_min < x_max).
+    nx, nz : int
+        Starting node counts over the ranges.
+
+    Returns
+    -------
+    LineTable
+        The lattice table over the rectangle; its ``dx``, ``dz`` are the fitted spacings (m,
+        powers of two; ``dz`` is 1.0 for a single height) and ``max_rel_error`` its measured error.
+    """
+    spec = _as_spec(line)
+    x_lo, x_hi = (float(v) for v in x_range)
+    z_pair = np.atleast_1d(np.asarray(z_range, dtype=float))
+    z_lo, z_hi = float(z_pair[0]), float(z_pair[-1])
+    if not (0 <= x_lo < x_hi) or not (0 <= z_lo <= z_hi):
+        raise EngineInputError(
+            f"fit_lattice_spacing needs 0 <= x_min < x_max and 0 <= z_min <= z_max (m); got "
+            f"x_range={x_range}, z_range={z_range}"
+        )
+    dx = 2.0 ** math.floor(math.log2((x_hi - x_lo) / max(nx - 1, 1)))
+    dz = 1.0 if z_hi == z_lo else 2.0 ** math.floor(math.log2((z_hi - z_lo) / max(nz - 1, 1)))
+    table, ok = _refine_lattice(
+        spec, (x_lo, x_hi), (z_lo, z_hi), dx, dz, rtol, 0, max_nodes, n_check
+    )
+    if not ok and strict:
+        raise ConvergenceError(
+            f"lattice table error {table.max_rel_error:.3g} of tension exceeds rtol={rtol} at "
+            f"dx {table.dx:g} m, dz {table.dz:g} m ({table.nx} x {table.nz} nodes) and refining "
+            f"would pass max_nodes={max_nodes}; raise max_nodes, loosen rtol or narrow "
+            "x_range/z_range"
+        )
+    return table
 
 
 @dataclass(frozen=True)

@@ -22,7 +22,7 @@ Terms (module :mod:`engine.solver.simulate` states the equations):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -63,11 +63,26 @@ def periodic_table(model: FlowLoadModel, n: int = 720) -> FloatArray:
     return np.concatenate([vals, np.roll(vals, -1, axis=1) - vals])
 
 
+def _mat3(m: FloatArray, v: FloatArray) -> FloatArray:
+    """``m @ v`` for a (3, 3) matrix and vectors (3, *S) as elementwise sums: unlike BLAS
+    (tensordot, matmul), each member's rounding does not depend on the batch size."""
+    mm = m.reshape((3, 3) + (1,) * (v.ndim - 1))
+    return mm[:, 0] * v[0] + mm[:, 1] * v[1] + mm[:, 2] * v[2]
+
+
+def _weighted(w: FloatArray, f: FloatArray) -> FloatArray:
+    """``sum_d w[d] f[:, d]`` of loads f (3, n_d, *S), elementwise (see `_mat3`)."""
+    out = w[0] * f[:, 0]
+    for d in range(1, w.size):
+        out = out + w[d] * f[:, d]
+    return out
+
+
 def _table_loads(tab: FloatArray, wu: FloatArray, wv: FloatArray) -> FloatArray:
     """(3, *S) loads of a :func:`periodic_table` for relative flow (wu, wv) (m/s, body)."""
     f = np.arctan2(wv, wu) * (tab.shape[1] / TWO_PI) + tab.shape[1] / 2
     fl = np.floor(f)
-    c = np.take(tab, fl.astype(np.intp), axis=1, mode="wrap")
+    c = tab.take(fl.astype(np.intp), axis=1, mode="wrap")  # the method: less overhead
     return (c[:3] + (f - fl) * c[3:]) * (wu * wu + wv * wv)
 
 
@@ -107,16 +122,17 @@ class LoopMooring:
         """Horizontal force per leg H(span), N, (*S, n); linear beyond the table ends."""
         f = (span - self.x0) * self.inv_dx
         ix = f.astype(np.intp)
-        np.clip(ix, 0, self.n_cell_m1, out=ix)
+        np.minimum(np.maximum(ix, 0, out=ix), self.n_cell_m1, out=ix)  # (np.clip is slower)
         t = f - ix
-        c = np.take(self.cells, ix + self.offset, axis=1)
+        c = self.cells.take(ix + self.offset, axis=1)
         return c[0] + t * (c[1] + t * (c[2] + t * c[3]))
 
     def force(self, x: FloatArray, y: FloatArray, c: FloatArray, s: FloatArray) -> FloatArray:
         dxb, dyb, span = self.body_geometry(x, y, c, s)
         hc = self.horizontal(span) * self.count / span
         hx, hy = hc * dxb, hc * dyb
-        return np.stack([hx.sum(-1), hy.sum(-1), hy @ self.fair_x - hx @ self.fair_y])
+        # elementwise sums, not BLAS: a member's rounding must not depend on the batch size
+        return np.array([hx.sum(-1), hy.sum(-1), (hy * self.fair_x - hx * self.fair_y).sum(-1)])
 
 
 @dataclass(eq=False)
@@ -142,6 +158,13 @@ class ForceModel:
     linear_damping: FloatArray | None
     external_body: bool
     slow_psi_ref: float = 0.0  # heading (rad) of the slow-drift series; see ``forces``
+    # Python floats of the first two rows of m_rb and m_a (scalar x array is cheaper with them)
+    _rb2: tuple[float, ...] = field(init=False, repr=False)
+    _ma: tuple[float, ...] | None = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self._rb2 = tuple(float(v) for v in np.asarray(self.m_rb)[:2].ravel())
+        self._ma = None if self.m_a is None else tuple(float(v) for v in np.ravel(self.m_a))
 
     def forces(
         self,
@@ -165,8 +188,8 @@ class ForceModel:
         if self.spring_k is not None:
             assert self.spring_eta0 is not None  # set together by build_force_model
             d = y[:3] - self.spring_eta0.reshape((3,) + (1,) * psi.ndim)
-            fe = -np.tensordot(self.spring_k, d, axes=1)  # earth (3, *S)
-            fb = np.stack([c * fe[0] + s * fe[1], c * fe[1] - s * fe[0], fe[2]])
+            fe = -_mat3(self.spring_k, d)  # earth (3, *S)
+            fb = np.array([c * fe[0] + s * fe[1], c * fe[1] - s * fe[0], fe[2]])
             out["mooring"] = out["mooring"] + fb if "mooring" in out else fb
         if self.current_tab is not None:
             fc = _table_loads(self.current_tab, wu, wv)
@@ -175,7 +198,7 @@ class ForceModel:
                 w0 = -wv[..., None]  # section velocity relative to the water, r = 0
                 w1 = w0 + xs * r[..., None]
                 dq = (w1 * np.abs(w1) - w0 * np.abs(w0)) * wt
-                fc = fc + np.stack([np.zeros_like(wu), -dq.sum(-1), -(dq @ xs)])
+                fc = fc + np.array([np.zeros_like(wu), -dq.sum(-1), -(dq * xs).sum(-1)])
             out["current"] = ramp * fc
         if self.wind_tab is not None:
             wx, wy = self.wind_dir_xy
@@ -189,50 +212,53 @@ class ForceModel:
             n_g = self.drift_tab.shape[1]
             f = b * (n_g / TWO_PI)
             fl = np.floor(f)
-            cf = np.take(self.drift_tab, fl.astype(np.intp), axis=1, mode="wrap")
+            cf = self.drift_tab.take(fl.astype(np.intp), axis=1, mode="wrap")
             val = cf[:9] + (f - fl) * cf[9:]  # (9, n_d, *S): F_0, F_k, F_n
             cb, sb = np.cos(b), np.sin(b)
             f0, fk, fn = val[:3], val[3:6], val[6:]
             mean = f0 + fk * (cb * ucb + sb * vcb) + fn * (cb * vcb - sb * ucb)
             wts = self.drift_weights
-            drift = np.tensordot(wts, mean, axes=(0, 1))
+            drift = _weighted(wts, mean)
             if slow is not None:
                 drift = drift + slow
             out["drift"] = ramp * drift
             if self.drift_damping:
                 damp = fk * (cb * u + sb * v) + fn * (cb * v - sb * u)
-                out["drift_damping"] = -ramp * np.tensordot(wts, damp, axes=(0, 1))
+                out["drift_damping"] = -ramp * _weighted(wts, damp)
         elif slow is not None:
             out["drift"] = ramp * slow
         if self.line_damping is not None:
             lb = self.line_damping.reshape((3, 3) + (1,) * (psi.ndim - 1) + (-1,))
             out["line_damping"] = -(lb * nu[None]).sum(axis=1)
         if self.linear_damping is not None:
-            nu_r = np.stack([u - ucb, v - vcb, r])
-            out["linear_damping"] = -np.tensordot(self.linear_damping, nu_r, axes=1)
+            nu_r = np.array([u - ucb, v - vcb, r])
+            out["linear_damping"] = -_mat3(self.linear_damping, nu_r)
         if ext is not None:
             if self.external_body:
                 out["external"] = ext + 0.0 * u
             else:
-                out["external"] = np.stack(
+                out["external"] = np.array(
                     [c * ext[0] + s * ext[1], c * ext[1] - s * ext[0], ext[2] + 0.0 * u]
                 )
         # Inertial terms moved to the right-hand side: -C_RB(nu) nu - C_A(nu_r) nu_r + M_A nu_c'
-        m = self.m_rb
-        a = m[0, 0] * u + m[0, 1] * v + m[0, 2] * r
-        bb = m[1, 0] * u + m[1, 1] * v + m[1, 2] * r
-        inertial = np.stack([bb * r, -a * r, a * v - bb * u])
-        if self.m_a is not None:
-            ma = self.m_a
+        # (Fossen 2011, eqs. 6.43, 6.46 in 3 DOF): with (a, b) = first two rows of M nu,
+        # -C(nu) nu = (b r, -a r, a v - b u).
+        m0, m1, m2, m3, m4, m5 = self._rb2
+        a = m0 * u + m1 * v + m2 * r
+        bb = m3 * u + m4 * v + m5 * r
+        if self._ma is None:
+            inertial = np.array([bb * r, -a * r, a * v - bb * u])
+        else:
+            a00, a01, a02, a10, a11, a12, a20, a21, _ = self._ma
             ur, vr = -wu, -wv  # nu_r = nu - nu_c
-            a = ma[0, 0] * ur + ma[0, 1] * vr + ma[0, 2] * r
-            bb = ma[1, 0] * ur + ma[1, 1] * vr + ma[1, 2] * r
+            aa = a00 * ur + a01 * vr + a02 * r
+            ba = a10 * ur + a11 * vr + a12 * r
             ncd_u, ncd_v = r * vcb, -r * ucb  # d/dt of the body-axes current
-            inertial = inertial + np.stack(
+            inertial = np.array(
                 [
-                    bb * r + ma[0, 0] * ncd_u + ma[0, 1] * ncd_v,
-                    -a * r + ma[1, 0] * ncd_u + ma[1, 1] * ncd_v,
-                    a * vr - bb * ur + ma[2, 0] * ncd_u + ma[2, 1] * ncd_v,
+                    (bb + ba) * r + a00 * ncd_u + a01 * ncd_v,
+                    -(a + aa) * r + a10 * ncd_u + a11 * ncd_v,
+                    a * v - bb * u + aa * vr - ba * ur + a20 * ncd_u + a21 * ncd_v,
                 ]
             )
         return out, inertial
@@ -248,11 +274,16 @@ class ForceModel:
         """dy/dt (6, *S): kinematics eta' = R(psi) nu and M nu' = sum of forces + inertial."""
         comps, tau = self.forces(y, ramp, gust, slow, ext)
         for f in comps.values():
-            tau = tau + f
+            tau += f  # tau is the forces' own new array
         psi, u, v = y[2], y[3], y[4]
         c, s = np.cos(psi), np.sin(psi)
-        nud = np.tensordot(self.m_inv, tau, axes=1)
-        return np.concatenate([np.stack([c * u - s * v, s * u + c * v, y[5]]), nud])
+        nud = _mat3(self.m_inv, tau)
+        out = np.empty(y.shape)
+        out[0] = c * u - s * v
+        out[1] = s * u + c * v
+        out[2] = y[5]
+        out[3:] = nud
+        return out
 
 
 def drift_table_array(table: DriftCurrentTable) -> FloatArray:

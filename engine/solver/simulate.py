@@ -40,6 +40,7 @@ from engine.solver.setup import (
     build_force_model,
     choose_dt,
     cosine_ramp,
+    forcing_omega_max,
     jacobian_rate,
     natural_periods,
     reference_position,
@@ -188,7 +189,7 @@ def simulate(
     ------
     EngineInputError
         Inconsistent inputs, or a time step beyond RK4's stability limit (the message gives
-        the limit and the recommended T_min/40).
+        the limit and the recommended T_min/30).
     SimulationCancelled, ConvergenceError
     """
     _check(problem, settings)
@@ -210,7 +211,7 @@ def simulate(
     oi = float(settings.output_interval_s)
     if not math.isfinite(t_min) and rate == 0 and settings.dt_s is None:
         raise EngineInputError("no restoring and no damping: give settings.dt_s explicitly")
-    dt = choose_dt(settings.dt_s, oi, t_min, rate)
+    dt = choose_dt(settings.dt_s, oi, t_min, rate, forcing_omega_max(problem))
     t_total = settings.transient_s + settings.duration_s
     n_steps = max(int(math.ceil(t_total / dt - 1e-9)), 1)
     dh = 0.5 * dt
@@ -395,9 +396,19 @@ def _motion_channels(
                     )
                     if msg not in warnings:
                         warnings.append(msg)
-    if loop is not None:  # the loop's range when it covers the spans: batch-independent tables
-        lo, hi = np.minimum(lo, loop.span_lo), np.maximum(hi, loop.span_hi)
-    tables = TensionTables(system, lo, hi, zlo, zhi, problem.mooring.table_rtol)
+    # tables on per-line lattices fitted from the problem alone: batch-independent tensions
+    tables = TensionTables(
+        system,
+        lo,
+        hi,
+        zlo,
+        zhi,
+        problem.mooring.table_rtol,
+        q_ref=q_ref,
+        span_margin_m=problem.mooring.span_margin_m,
+        names=names,
+    )
+    warnings.extend(msg for msg in tables.warnings if msg not in warnings)
     t_lf = np.empty((n_out, n_b, system.n_lines))
     t_tot = np.empty_like(t_lf)
     for sl in blocks:

@@ -16,35 +16,57 @@ to the instantaneous LF position (the usual quasi-static convention: it shifts t
 A body point r (body frame) moves by ``r_WF = xi_t + theta x r`` (small rotations); its earth
 position is ``(X, Y) + R(psi_LF)(r + r_WF)_xy`` and height ``r_z + r_WF,z``. Fairleads move the
 same way, and the TOTAL line tensions come from the total fairlead positions (tables in span and
-height built over the range reached), the LF tensions from the LF positions only.
+height over the range reached), the LF tensions from the LF positions only.
+
+Batch independence: a member's outputs are bit-identical whether it runs alone or in a batch.
+The bins sit on the fixed grid ``k * wf_heading_bin_rad`` and each heading's bin and weight come
+from that heading alone; the tension tables of a line all take their nodes from one lattice of
+power-of-two spacings fitted over reference ranges decided by the problem alone
+(:class:`TensionTables`), so tables over different reached ranges interpolate identically.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from engine.environment.harmonics import harmonic_sum
 from engine.environment.realisation import WaveComponents
-from engine.errors import EngineInputError
-from engine.mooring.line import LineSpec
-from engine.mooring.system import MooringSystem, TableLine
-from engine.mooring.tables import LineTableSet, build_line_table
+from engine.errors import ConvergenceError, EngineInputError
+from engine.mooring.catenary import DEFAULT_MAX_STRAIN
+from engine.mooring.line import LineSpec, solve_line
+from engine.mooring.system import MooringSystem, TableLine, mooring_loads
+from engine.mooring.tables import (
+    LineTableSet,
+    build_lattice_table,
+    fit_lattice_spacing,
+    refine_lattice_table,
+)
 
 FloatArray = NDArray[np.float64]
-QUANTUM_M = 2.0
+#: Heights of the tension tables' reference ranges: the reference height +- this x depth.
+HEAVE_MARGIN_FRACTION = 0.05
+#: Taut cap of the reference spans without a known MBL: this x the reference tension.
+TAUT_TENSION_FACTOR = 5.0
+#: ... and never below this x the reference tension (a line already near its MBL).
+MIN_CAP_FACTOR = 2.0
+#: Heights of the first lattice tried over the reference heights (dz = 2**floor(log2(
+#: height range / (n - 1)))): finer than a table's usual start, since a z node costs little
+#: beside the off-grid checks of one more refinement.
+FIT_START_NZ = 5
 RaoFunction = Callable[[FloatArray, FloatArray], NDArray[np.complex128]]
 
 
-def heading_bins(psi_lf: FloatArray, max_spacing: float) -> FloatArray:
-    """Bins on the fixed grid ``k * max_spacing`` (rad) covering [min, max] of the LF headings:
-    a fixed grid makes each member's WF motion independent of the rest of the batch."""
-    lo = math.floor(float(np.min(psi_lf)) / max_spacing)
-    hi = math.ceil(float(np.max(psi_lf)) / max_spacing)
-    return max_spacing * np.arange(lo, max(hi, lo + 1) + 1, dtype=np.float64)
+def heading_bins(psi_lf: FloatArray, max_spacing: float) -> tuple[int, int]:
+    """First and last integer k of the bins ``psi_k = k * max_spacing`` (rad) around the LF
+    headings: every heading lies in [psi_k, psi_(k+1)) of a bin pair of the range. A fixed grid
+    makes each member's WF motion independent of the rest of the batch."""
+    q = np.floor(np.asarray(psi_lf, dtype=float) / max_spacing)
+    return int(np.min(q)), int(np.max(q)) + 1
 
 
 def wf_motion(
@@ -55,11 +77,18 @@ def wf_motion(
     psi_lf: FloatArray,
     max_spacing: float,
 ) -> FloatArray:
-    """WF motion (6, n_t, B) at the output times, interpolated by the LF heading (n_t, B)."""
-    bins = heading_bins(psi_lf, max_spacing)
+    """WF motion (6, n_t, B) at the output times, interpolated by the LF heading (n_t, B).
+
+    The bin below a heading and its weight come from that heading alone, ``q = psi / spacing``,
+    ``k = floor(q)``, ``w = q - k``, and bin k's motion from ``psi_k = spacing * k`` and the
+    member's own components (:func:`engine.environment.harmonics.harmonic_sum` sums each
+    member on its own): so a member's WF motion is bit-identical alone or in any batch.
+    """
+    k_lo, k_hi = heading_bins(psi_lf, max_spacing)
     z = comp.amplitude * np.exp(1j * phase)  # (B, n)
     per_bin = []
-    for psi_b in bins:
+    for k in range(k_lo, k_hi + 1):
+        psi_b = max_spacing * float(k)
         r = np.asarray(rao(comp.omega, comp.direction - psi_b))  # (B, n, 6)
         if r.shape != comp.omega.shape + (6,):
             raise EngineInputError(
@@ -67,9 +96,10 @@ def wf_motion(
             )
         coeff = np.transpose(r, (0, 2, 1)) * z[:, None, :]
         per_bin.append(harmonic_sum(comp.omega, coeff, t))  # (B, 6, n_t)
-    f = np.clip((psi_lf - bins[0]) / (bins[1] - bins[0]), 0.0, bins.size - 1.0)  # (n_t, B)
-    i = np.minimum(f.astype(np.intp), bins.size - 2)
-    w = f - i
+    q = psi_lf / max_spacing  # (n_t, B)
+    iq = np.floor(q)
+    w = q - iq
+    i = iq.astype(np.intp) - k_lo
     stack = np.stack(per_bin)  # (n_bins, B, 6, n_t)
     b_idx = np.arange(psi_lf.shape[1])[None, :]
     t_idx = np.arange(psi_lf.shape[0])[:, None]
@@ -122,9 +152,94 @@ def wf_along_line_velocity_std(
     return np.sqrt(var)
 
 
+def taut_span(line: LineSpec, z: float, t_cap: float, x_lo: float, x_hi: float) -> float:
+    """The span (m) in [x_lo, x_hi] at height z (m) where the fairlead tension first exceeds
+    ``t_cap`` (N), from below to (x_hi - x_lo)/4096: two grids of 65 full solves (the tension
+    rises with the span). The upper end (x_hi, or the longest span the line reaches at its
+    largest strain) when the cap is not reached; x_lo when it is exceeded there already."""
+    reach = sum(sg.length * (1.0 + DEFAULT_MAX_STRAIN) for sg in line.segments)
+    a = x_lo
+    b = min(x_hi, math.sqrt(max(reach * reach - z * z, 0.0)) * (1.0 - 1e-9))
+    if b <= a:
+        return a
+    for _ in range(2):
+        xs = np.linspace(a, b, 65)
+        over = solve_line(line, xs, z).t_fairlead > t_cap
+        if not over.any():  # only at the first level: the second grid ends on an "over" node
+            return b
+        j = int(np.argmax(over))
+        if j == 0:
+            return a
+        a, b = float(xs[j - 1]), float(xs[j])
+    return a
+
+
+@dataclass(frozen=True)
+class ReferenceRange:
+    """Where a line's post-loop tension lattice is fitted (see :func:`reference_ranges`).
+
+    span, height : (lo, hi) m.  z0 : the reference height, m.  t_cap : the taut cap, N.
+    """
+
+    span: tuple[float, float]
+    height: tuple[float, float]
+    z0: float
+    t_cap: float
+
+    def holds(self, x_lo: float, x_hi: float, z_lo: float, z_hi: float) -> bool:
+        """True when the spans [x_lo, x_hi] and heights [z_lo, z_hi] (m) lie inside."""
+        (a, b), (c, d) = self.span, self.height
+        return a <= x_lo and x_hi <= b and c <= z_lo and z_hi <= d
+
+
+def reference_ranges(
+    system: MooringSystem, q_ref: FloatArray, span_margin_m: float | None
+) -> list[ReferenceRange | None]:
+    """Per line, the span and height ranges over which the lattice of its post-loop tension
+    table is fitted, from the problem alone (None for a table line).
+
+    Spans ``span0 +- margin`` (the loop tables' margin: ``span_margin_m``, default 0.3 x depth),
+    at least ``1e-3 span0``, and no further than the taut cap: the span at which the fairlead
+    tension at the highest height reaches the line's MBL (the smallest known segment MBL), or
+    ``TAUT_TENSION_FACTOR`` x the reference tension T0 when no MBL is known, and never below
+    ``MIN_CAP_FACTOR`` x T0 (an almost inextensible line cannot be tabulated far into its taut
+    range: the tension there rises by orders of magnitude within centimetres). Heights
+    ``z0 +- HEAVE_MARGIN_FRACTION x depth`` (not below 0). span0, z0, T0 at the reference
+    position q_ref.
+    """
+    loads = mooring_loads(system, q_ref)
+    m = 0.3 * system.depth if span_margin_m is None else float(span_margin_m)
+    dz_m = HEAVE_MARGIN_FRACTION * system.depth
+    out: list[ReferenceRange | None] = []
+    for k, line in enumerate(system.lines):
+        if not isinstance(line, LineSpec):
+            out.append(None)
+            continue
+        span0, z0, t0 = float(loads.span[k]), float(loads.z_span[k]), float(loads.tension[k])
+        mbls = [sg.mbl for sg in line.segments if math.isfinite(sg.mbl) and sg.mbl > 0]
+        t_cap = min(mbls) if mbls else TAUT_TENSION_FACTOR * t0
+        t_cap = max(t_cap, MIN_CAP_FACTOR * t0)
+        height = (max(z0 - dz_m, 0.0), z0 + dz_m)
+        x_cap = taut_span(line, height[1], t_cap, span0, span0 + m)
+        span = (max(span0 - m, 1e-3 * span0), max(x_cap, span0 + 1e-3 * m))
+        out.append(ReferenceRange(span, height, z0, t_cap))
+    return out
+
+
 class TensionTables:
     """Tables of every catenary line over the spans and heights reached (built once, after the
-    loop; full solves only at the nodes and the checks); table lines are used as given."""
+    loop; full solves only at the nodes and the checks); table lines are used as given.
+
+    Each line's table has its nodes on a fixed lattice ``(i dx, j dz)`` of power-of-two
+    spacings fitted to ``rtol`` over the line's reference ranges (:func:`reference_ranges`,
+    from the problem alone) and covers the lattice nodes around the range reached, one node of
+    margin each side (:func:`engine.mooring.tables.build_lattice_table`). Tables of one lattice
+    interpolate bit-identically wherever both are defined, so a member's tensions do not depend
+    on the ranges the rest of its batch reached. Only when the reached range leaves the
+    reference ranges and the measured error there exceeds rtol is the lattice refined (halved),
+    with a message in ``warnings``. A single height (no WF heave) gives a table in span only,
+    its spacing fitted at the reference height.
+    """
 
     def __init__(
         self,
@@ -134,27 +249,54 @@ class TensionTables:
         z_lo: FloatArray,
         z_hi: FloatArray,
         rtol: float,
+        *,
+        q_ref: FloatArray,
+        span_margin_m: float | None = None,
+        names: Sequence[str] | None = None,
     ):
         self.system = system
         self.cat = [k for k, ln in enumerate(system.lines) if isinstance(ln, LineSpec)]
         self.max_rel_error = 0.0
+        self.warnings: list[str] = []
+        names = names or tuple(str(k + 1) for k in range(system.n_lines))
+        ref = reference_ranges(system, q_ref, span_margin_m)
         tables = []
         for k in self.cat:
-            # Ranges rounded outwards to a grid of QUANTUM_M: the same tables (and so the same
-            # tensions) for a member whether it runs alone or in a batch, in all usual cases.
-            x_lo = QUANTUM_M * math.floor(float(span_lo[k]) / QUANTUM_M - 1)
-            x_hi = QUANTUM_M * math.ceil(float(span_hi[k]) / QUANTUM_M + 1)
-            if z_hi[k] - z_lo[k] < 1e-9:
-                zr: float | tuple[float, float] = float(z_lo[k])
-            else:
-                zr = (
-                    QUANTUM_M * math.floor(float(z_lo[k]) / QUANTUM_M - 0.5),
-                    QUANTUM_M * math.ceil(float(z_hi[k]) / QUANTUM_M + 0.5),
+            line, rr = system.lines[k], ref[k]
+            assert isinstance(line, LineSpec) and rr is not None  # catenary lines only
+            single = bool(z_hi[k] - z_lo[k] < 1e-9)
+            try:
+                fit = fit_lattice_spacing(
+                    line, rr.span, rr.z0 if single else rr.height, rtol, nz=FIT_START_NZ
                 )
-                zr = (max(zr[0], 0.0), zr[1])
-            line = system.lines[k]
-            assert isinstance(line, LineSpec)  # self.cat holds the catenary lines only
-            tab = build_line_table(line, (max(x_lo, 0.0), x_hi), zr, rtol)
+            except ConvergenceError as exc:
+                raise ConvergenceError(
+                    f"line {names[k]}: the tension table over spans {rr.span[0]:.1f}-"
+                    f"{rr.span[1]:.1f} m, heights {rr.height[0]:.1f}-{rr.height[1]:.1f} m: {exc}"
+                    "; in a simulation loosen mooring.table_rtol or lower mooring.span_margin_m"
+                ) from exc
+            xr = (float(span_lo[k]), float(span_hi[k]))
+            zr = (float(z_lo[k]), float(z_hi[k]))
+            z_arg: float | tuple[float, float] = zr[0] if single else zr
+            if rr.holds(*xr, *zr) and (not single or zr[0] == rr.z0):
+                # the fitted table itself: same lattice, so the same look-ups as a table over
+                # the reached range, and its error is measured over a rectangle that holds it
+                self.max_rel_error = max(self.max_rel_error, fit.max_rel_error)
+                tables.append(fit)
+                continue
+            tab = build_lattice_table(line, xr, z_arg, fit.dx, fit.dz)
+            if tab.max_rel_error > rtol and not rr.holds(*xr, *zr):
+                err0 = tab.max_rel_error
+                tab = refine_lattice_table(line, xr, z_arg, fit.dx, fit.dz, rtol)
+                self.warnings.append(
+                    f"line {names[k]}: the spans {xr[0]:.1f}-{xr[1]:.1f} m and heights "
+                    f"{zr[0]:.1f}-{zr[1]:.1f} m reached left the reference range of its tension "
+                    f"table (spans {rr.span[0]:.1f}-{rr.span[1]:.1f} m, heights "
+                    f"{rr.height[0]:.1f}-{rr.height[1]:.1f} m) with an error {err0:.2g} above "
+                    f"mooring.table_rtol {rtol:g}; refined to dx {tab.dx:g} m, dz {tab.dz:g} m "
+                    f"(error {tab.max_rel_error:.2g}), so its tensions may differ in the last "
+                    "digits between a batch and its members run alone"
+                )
             self.max_rel_error = max(self.max_rel_error, tab.max_rel_error)
             tables.append(tab)
         self.tset = LineTableSet.from_tables(tables) if tables else None
