@@ -281,8 +281,9 @@ class SimulationSettings:
     """Time settings.
 
     duration_s : simulated time after the transient, s.
-    dt_s : RK4 step, s (None: the smallest LF natural period / 40, rounded down to divide the
-        output interval).
+    dt_s : RK4 step, s (None: the smallest LF natural period / 30, or less to resolve the
+        fastest load series and keep RK4 stable, rounded down to divide the output interval;
+        see :func:`engine.solver.setup.choose_dt`).
     output_interval_s : output spacing, a multiple of dt_s.
     transient_s : simulated before the outputs start and discarded, s.
     ramp_s : cosine ramp of the environmental loads from t = 0 (wind, current, drift), s.

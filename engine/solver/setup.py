@@ -219,9 +219,44 @@ def jacobian_rate(model: ForceModel, y0: FloatArray, series: dict[str, FloatArra
     return float(np.max(np.abs(np.linalg.eigvals(jac))))
 
 
-def choose_dt(dt: float | None, output_interval: float, t_min: float, rate: float) -> float:
-    """The step: the user's (checked against RK4's stability limit) or min(T_min/40, 0.5/rate)
-    made commensurate with the output interval."""
+#: Default RK4 steps per smallest LF natural period. RK4's relative period error is
+#: (omega dt)^4 / 120 and its numerical damping ratio about (omega dt)^5 / (144 * 2 pi) per
+#: period: at 30 steps 1.6e-5 and 3e-6 of critical, far below any physical damping; a 3-hour
+#: FPSO run (bench/time_domain.py problem) changed its statistics by < 3e-6 between dt 1 s
+#: and 4 s (T_min 123 s).
+STEPS_PER_PERIOD = 30
+
+
+def forcing_omega_max(problem: TimeDomainProblem) -> float:
+    """Highest frequency (rad/s) of the state-independent load series the loop samples on its
+    half steps: the slow drift's largest difference frequency (max - min of each member's
+    wave frequencies) and the gusts' highest frequency; 0 without either."""
+    top = 0.0
+    w = problem.waves
+    if w is not None and w.slow_drift != "none":
+        om = w.components.omega
+        top = max(top, float(np.max(np.max(om, axis=1) - np.min(om, axis=1))))
+    if problem.wind is not None and problem.wind.gust is not None:
+        top = max(top, float(problem.wind.gust.omega_max))
+    return top
+
+
+def choose_dt(
+    dt: float | None,
+    output_interval: float,
+    t_min: float,
+    rate: float,
+    omega_forcing: float = 0.0,
+) -> float:
+    """The step: the user's (checked against RK4's stability limit), or the smallest of
+    T_min / STEPS_PER_PERIOD, 0.5 / rate (rate: the largest |eigenvalue| of the linearised
+    equations), 5 s and 2 pi / omega_forcing (the half step then samples the fastest load
+    series at or above its Nyquist rate: dt = 5 s with a 1.34 rad/s difference-frequency band
+    showed the aliasing, 4 s did not), made commensurate with the output interval.
+
+    One step serves the whole batch, set by its most demanding member (the line damping and
+    the wave band differ a little between seeds): give ``dt`` to make a member's run
+    independent of the batch in every case."""
     limit = RK4_LIMIT / rate if rate > 0 else math.inf
     if dt is not None:
         if not (dt > 0 and math.isfinite(dt)):
@@ -230,11 +265,16 @@ def choose_dt(dt: float | None, output_interval: float, t_min: float, rate: floa
             raise EngineInputError(
                 f"dt_s = {dt:g} s is unstable for RK4 here: the fastest mode of the linearised "
                 f"equations has |lambda| = {rate:.4g} 1/s, so dt must be < {limit:.4g} s "
-                f"(smallest LF natural period {t_min:.4g} s; T_min/40 = {t_min / 40:.4g} s "
-                "is the recommended step)"
+                f"(smallest LF natural period {t_min:.4g} s; T_min/{STEPS_PER_PERIOD} = "
+                f"{t_min / STEPS_PER_PERIOD:.4g} s is the recommended step)"
             )
         return float(dt)
-    target = min(t_min / 40.0, 0.5 / rate if rate > 0 else math.inf, 5.0)
+    target = min(
+        t_min / STEPS_PER_PERIOD,
+        0.5 / rate if rate > 0 else math.inf,
+        5.0,
+        2.0 * math.pi / omega_forcing if omega_forcing > 0 else math.inf,
+    )
     if target >= output_interval:
         return output_interval * math.floor(target / output_interval)
     return output_interval / math.ceil(output_interval / target)

@@ -89,7 +89,12 @@ class DecayAnalysis(CaseModel):
         "degrees (yaw)"
     )
     duration_s: float = Field(gt=0, le=50_000, description="Simulated time after release, s")
-    dt_s: float | None = Field(None, gt=0, le=5, description="RK4 step, s (default T_min/40)")
+    dt_s: float | None = Field(
+        None,
+        gt=0,
+        le=5,
+        description="RK4 step, s (default T_min/30 or less, see engine.solver.setup.choose_dt)",
+    )
     output_interval_s: float | None = Field(
         None, gt=0, le=60, description="Output spacing, s (default T_min/80)"
     )
@@ -127,7 +132,10 @@ class TimeDomainAnalysis(CaseModel):
         gt=0, le=MAX_SIMULATED_S, description="Simulated time kept after the transient, s"
     )
     dt_s: float | None = Field(
-        None, gt=0, le=5, description="RK4 step, s (default: smallest LF natural period / 40)"
+        None,
+        gt=0,
+        le=5,
+        description="RK4 step, s (default: smallest LF natural period / 30 or less)",
     )
     output_interval_s: float = Field(0.5, gt=0, le=60, description="Output spacing, s")
     seeds: list[Annotated[int, Field(ge=0, le=2**32 - 1)]] = Field(
