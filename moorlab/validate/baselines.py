@@ -6,7 +6,8 @@ with the relative tolerance of the spec. Values that are zero up to round-off (a
 offset of 1e-14 m, an equilibrium residual of 1e-10 N) would make a purely relative tolerance
 fail on round-off, so each value also gets an absolute tolerance of ``rel`` times the largest
 magnitude of its unit among the baseline's values (N: the largest tension; m: the longest laid
-length or anchor radius): the comparison is then "equal to ``rel`` of the system's own scale".
+length or anchor radius; N m: at least the largest force times 1 m): the comparison is then
+"equal to ``rel`` of the system's own scale".
 """
 
 from __future__ import annotations
@@ -22,6 +23,11 @@ from moorlab.validate.suite import BaselineSpec, Expectation
 
 ABS_FLOOR = 1e-9
 """Smallest absolute tolerance, in the quantity's SI unit (for groups that are all zero)."""
+
+MOMENT_LEVER_M = 1.0
+"""Lever (m) that turns the largest force of a baseline into the smallest scale of its moments:
+an equilibrium residual moment of 1e-7 N m is round-off of forces of MN times levers of 100 m,
+so a tolerance from the moments alone (all about zero) would fail on a new numpy build."""
 
 UNIT_SUFFIXES = {
     "_n_m_rad": "N m/rad",
@@ -105,6 +111,8 @@ def generate(
     scale: dict[str, float] = {}
     for group, e in entries:
         scale[group] = max(scale.get(group, 0.0), abs(e["value"]))
+    if "N m" in scale and "N" in scale:  # a moment's round-off goes with force x lever
+        scale["N m"] = max(scale["N m"], scale["N"] * MOMENT_LEVER_M)
     out = []
     for group, e in entries:
         tol = {"rel": spec.rel, "abs": max(ABS_FLOOR, spec.rel * scale[group])}

@@ -5,139 +5,139 @@
 generated_by: moorlab validate --update-baselines
 case: FPSO DICAS spread mooring, static equilibrium at rest
 expect:
-- {channel: vessel.x, statistic: mean, value: -3.454205738124186, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: vessel.y, statistic: mean, value: 7.725079900938293e-14, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: vessel.heading, statistic: mean, value: -4.5277816121519456e-15, rel: 1.0e-06, abs: 1.0e-09, unit: deg}
-- {channel: vessel.offset, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: point.bow.x, statistic: mean, value: 126.54579426187581, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: point.bow.y, statistic: mean, value: 6.697758840675284e-14, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: point.bow.offset, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: mooring.fx, statistic: mean, value: -4.307366907596588e-09, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: mooring.fy, statistic: mean, value: -6.984919309616089e-10, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: mooring.mz, statistic: mean, value: -8.940696716308594e-08, rel: 1.0e-06, abs: 1.0e-09, unit: N m}
-- {channel: line.1.tension, statistic: mean, value: 2817660.849786832, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.1.horizontal_force, statistic: mean, value: 2122296.2584860255, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.1.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.1.laid_length, statistic: mean, value: 1138.6220835609074, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.1.utilisation, statistic: mean, value: 0.2587752129814922, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.2.tension, statistic: mean, value: 2132201.5403878186, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.2.horizontal_force, statistic: mean, value: 1436443.2843835677, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.2.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.2.laid_length, statistic: mean, value: 1254.1867700316498, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.2.utilisation, statistic: mean, value: 0.19582232821777204, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.3.tension, statistic: mean, value: 1008160.0263329898, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.3.horizontal_force, statistic: mean, value: 661453.4546169611, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.3.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.3.laid_length, statistic: mean, value: 1274.4881030191073, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.3.utilisation, statistic: mean, value: 0.17186606546279756, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.4.tension, statistic: mean, value: 1370138.6187437137, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.4.horizontal_force, statistic: mean, value: 673942.1798912974, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.4.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.4.laid_length, statistic: mean, value: 1413.5057144367393, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.4.utilisation, statistic: mean, value: 0.12583413397904006, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.5.tension, statistic: mean, value: 749121.5202306157, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.5.horizontal_force, statistic: mean, value: 402266.005509583, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.5.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.5.laid_length, statistic: mean, value: 1382.138802323152, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.5.utilisation, statistic: mean, value: 0.12770647999588558, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.6.tension, statistic: mean, value: 1370138.6187437137, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.6.horizontal_force, statistic: mean, value: 673942.1798912974, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.6.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.6.laid_length, statistic: mean, value: 1413.5057144367393, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.6.utilisation, statistic: mean, value: 0.12583413397904006, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.7.tension, statistic: mean, value: 1008160.0263329898, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.7.horizontal_force, statistic: mean, value: 661453.4546169611, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.7.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.7.laid_length, statistic: mean, value: 1274.4881030191073, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.7.utilisation, statistic: mean, value: 0.17186606546279756, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.8.tension, statistic: mean, value: 2132201.5403878186, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.8.horizontal_force, statistic: mean, value: 1436443.2843835677, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.8.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.8.laid_length, statistic: mean, value: 1254.1867700316498, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.8.utilisation, statistic: mean, value: 0.19582232821777204, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {channel: line.9.tension, statistic: mean, value: 2817660.849786832, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.9.horizontal_force, statistic: mean, value: 2122296.2584860255, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.9.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832, unit: N}
-- {channel: line.9.laid_length, statistic: mean, value: 1138.6220835609074, rel: 1.0e-06, abs: 0.001927333689335535, unit: m}
-- {channel: line.9.utilisation, statistic: mean, value: 0.2587752129814922, rel: 1.0e-06, abs: 2.5877521298149216e-07, unit: '-'}
-- {summary: mooring_force_where_placed.fx_n, value: -208333.31399319356, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: mooring_force_where_placed.fy_n, value: 0.0, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: mooring_force_where_placed.mz_n_m, value: -1.1920928955078125e-07, rel: 1.0e-06, abs: 1.0e-09}
-- {summary: rest.x_m, value: -3.454205738124186, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: rest.y_m, value: 7.725079900938293e-14, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: rest.heading_deg, value: -4.5277816121519456e-15, rel: 1.0e-06, abs: 1.0e-09}
-- {summary: equilibrium.x_m, value: -3.454205738124186, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: equilibrium.y_m, value: 7.725079900938293e-14, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: equilibrium.heading_deg, value: -4.5277816121519456e-15, rel: 1.0e-06, abs: 1.0e-09}
-- {summary: stiffness_at_rest.matrix.0.0, value: 59292.4654117757, rel: 1.0e-06, abs: 0.19639514660250273}
-- {summary: stiffness_at_rest.matrix.0.1, value: 2.1827872842550278e-11, rel: 1.0e-06, abs: 0.19639514660250273}
-- {summary: stiffness_at_rest.matrix.0.2, value: 3.725290298461914e-09, rel: 1.0e-06, abs: 21.629438384392603}
-- {summary: stiffness_at_rest.matrix.1.0, value: 2.1827872842550278e-11, rel: 1.0e-06, abs: 0.19639514660250273}
-- {summary: stiffness_at_rest.matrix.1.1, value: 196395.14660250273, rel: 1.0e-06, abs: 0.19639514660250273}
-- {summary: stiffness_at_rest.matrix.1.2, value: 21629438.384392604, rel: 1.0e-06, abs: 21.629438384392603}
-- {summary: stiffness_at_rest.matrix.2.0, value: 3.725290298461914e-09, rel: 1.0e-06, abs: 21.629438384392603}
-- {summary: stiffness_at_rest.matrix.2.1, value: 21629438.384392604, rel: 1.0e-06, abs: 21.629438384392603}
-- {summary: stiffness_at_rest.matrix.2.2, value: 2951523676.7853475, rel: 1.0e-06, abs: 2951.523676785347}
-- {summary: lines.0.anchor.x_m, value: 862.3318075767253, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.0.anchor.y_m, value: -1688.5347221256368, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.0.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.0.rest.tension_n, value: 2817660.849786832, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.0.rest.horizontal_span_m, value: 1838.7926612782078, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.0.rest.laid_length_m, value: 1138.6220835609074, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.0.equilibrium.tension_n, value: 2817660.849786832, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.1.anchor.x_m, value: 144.82148105925233, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.1.anchor.y_m, value: -1834.0514289185435, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.1.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.1.rest.tension_n, value: 2132201.5403878186, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.1.rest.horizontal_span_m, value: 1823.3926857813624, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.1.rest.laid_length_m, value: 1254.1867700316498, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.1.equilibrium.tension_n, value: 2132201.5403878186, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.2.anchor.x_m, value: 47.47549649684211, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.2.anchor.y_m, value: -1831.1037719878998, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.2.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.2.rest.tension_n, value: 1008160.0263329898, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.2.rest.horizontal_span_m, value: 1820.0953200132637, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.2.rest.laid_length_m, value: 1274.4881030191073, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.2.equilibrium.tension_n, value: 1008160.0263329898, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.3.anchor.x_m, value: -1910.8764144568986, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.3.anchor.y_m, value: -159.2439407233028, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.3.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.3.rest.tension_n, value: 1370138.6187437137, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.3.rest.horizontal_span_m, value: 1789.2571361172943, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.3.rest.laid_length_m, value: 1413.5057144367393, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.3.equilibrium.tension_n, value: 1370138.6187437137, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.4.anchor.x_m, value: -1927.3336893355352, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.4.anchor.y_m, value: 2.2059975368410558e-13, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.4.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.4.rest.tension_n, value: 749121.5202306157, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.4.rest.horizontal_span_m, value: 1797.8794835974109, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.4.rest.laid_length_m, value: 1382.138802323152, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.4.equilibrium.tension_n, value: 749121.5202306157, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.5.anchor.x_m, value: -1910.8764144568986, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.5.anchor.y_m, value: 159.24394072330324, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.5.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.5.rest.tension_n, value: 1370138.6187437137, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.5.rest.horizontal_span_m, value: 1789.2571361172943, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.5.rest.laid_length_m, value: 1413.5057144367393, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.5.equilibrium.tension_n, value: 1370138.6187437137, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.6.anchor.x_m, value: 47.475496496841764, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.6.anchor.y_m, value: 1831.1037719878998, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.6.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.6.rest.tension_n, value: 1008160.0263329898, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.6.rest.horizontal_span_m, value: 1820.0953200132637, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.6.rest.laid_length_m, value: 1274.4881030191073, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.6.equilibrium.tension_n, value: 1008160.0263329898, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.7.anchor.x_m, value: 144.8214810592532, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.7.anchor.y_m, value: 1834.0514289185435, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.7.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.7.rest.tension_n, value: 2132201.5403878186, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.7.rest.horizontal_span_m, value: 1823.3926857813624, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.7.rest.laid_length_m, value: 1254.1867700316498, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.7.equilibrium.tension_n, value: 2132201.5403878186, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.8.anchor.x_m, value: 862.3318075767262, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.8.anchor.y_m, value: 1688.5347221256363, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.8.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.8.rest.tension_n, value: 2817660.849786832, rel: 1.0e-06, abs: 2.817660849786832}
-- {summary: lines.8.rest.horizontal_span_m, value: 1838.7926612782078, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.8.rest.laid_length_m, value: 1138.6220835609074, rel: 1.0e-06, abs: 0.001927333689335535}
-- {summary: lines.8.equilibrium.tension_n, value: 2817660.849786832, rel: 1.0e-06, abs: 2.817660849786832}
+- {channel: vessel.x, statistic: mean, value: -3.454205738098547, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: vessel.y, statistic: mean, value: 2.098504349103464e-14, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: vessel.heading, statistic: mean, value: -1.5595955226153333e-14, rel: 1.0e-06, abs: 1.0e-09, unit: deg}
+- {channel: vessel.offset, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: point.bow.x, statistic: mean, value: 126.54579426190145, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: point.bow.y, statistic: mean, value: -1.440105643866439e-14, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: point.bow.offset, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: mooring.fx, statistic: mean, value: 9.89530235528946e-09, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: mooring.fy, statistic: mean, value: -2.3283064365386963e-10, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: mooring.mz, statistic: mean, value: -2.9802322387695312e-08, rel: 1.0e-06, abs: 2.817660849788085, unit: N m}
+- {channel: line.1.tension, statistic: mean, value: 2817660.849788085, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.1.horizontal_force, statistic: mean, value: 2122296.258487279, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.1.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.1.laid_length, statistic: mean, value: 1138.622083560712, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.1.utilisation, statistic: mean, value: 0.25877521298160727, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.2.tension, statistic: mean, value: 2132201.5403879452, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.2.horizontal_force, statistic: mean, value: 1436443.2843836946, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.2.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.2.laid_length, statistic: mean, value: 1254.1867700316266, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.2.utilisation, statistic: mean, value: 0.19582232821778367, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.3.tension, statistic: mean, value: 1008160.0263329956, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.3.horizontal_force, statistic: mean, value: 661453.4546169668, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.3.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.3.laid_length, statistic: mean, value: 1274.488103019105, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.3.utilisation, statistic: mean, value: 0.17186606546279856, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.4.tension, statistic: mean, value: 1370138.6187440592, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.4.horizontal_force, statistic: mean, value: 673942.1798916429, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.4.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.4.laid_length, statistic: mean, value: 1413.5057144366554, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.4.utilisation, statistic: mean, value: 0.12583413397907178, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.5.tension, statistic: mean, value: 749121.5202308323, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.5.horizontal_force, statistic: mean, value: 402266.00550979964, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.5.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.5.laid_length, statistic: mean, value: 1382.1388023230527, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.5.utilisation, statistic: mean, value: 0.1277064799959225, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.6.tension, statistic: mean, value: 1370138.6187440592, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.6.horizontal_force, statistic: mean, value: 673942.1798916429, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.6.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.6.laid_length, statistic: mean, value: 1413.5057144366554, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.6.utilisation, statistic: mean, value: 0.12583413397907178, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.7.tension, statistic: mean, value: 1008160.0263329956, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.7.horizontal_force, statistic: mean, value: 661453.4546169668, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.7.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.7.laid_length, statistic: mean, value: 1274.488103019105, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.7.utilisation, statistic: mean, value: 0.17186606546279856, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.8.tension, statistic: mean, value: 2132201.5403879452, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.8.horizontal_force, statistic: mean, value: 1436443.2843836946, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.8.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.8.laid_length, statistic: mean, value: 1254.1867700316266, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.8.utilisation, statistic: mean, value: 0.19582232821778367, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {channel: line.9.tension, statistic: mean, value: 2817660.849788085, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.9.horizontal_force, statistic: mean, value: 2122296.258487279, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.9.anchor_uplift, statistic: mean, value: 0.0, rel: 1.0e-06, abs: 2.817660849788085, unit: N}
+- {channel: line.9.laid_length, statistic: mean, value: 1138.622083560712, rel: 1.0e-06, abs: 0.0019273336893355349, unit: m}
+- {channel: line.9.utilisation, statistic: mean, value: 0.25877521298160727, rel: 1.0e-06, abs: 2.5877521298160725e-07, unit: '-'}
+- {summary: mooring_force_where_placed.fx_n, value: -208333.3139917372, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: mooring_force_where_placed.fy_n, value: -4.889443516731262e-09, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: mooring_force_where_placed.mz_n_m, value: -7.152557373046875e-07, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: rest.x_m, value: -3.454205738098547, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: rest.y_m, value: 2.098504349103464e-14, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: rest.heading_deg, value: -1.5595955226153333e-14, rel: 1.0e-06, abs: 1.0e-09}
+- {summary: equilibrium.x_m, value: -3.454205738098547, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: equilibrium.y_m, value: 2.098504349103464e-14, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: equilibrium.heading_deg, value: -1.5595955226153333e-14, rel: 1.0e-06, abs: 1.0e-09}
+- {summary: stiffness_at_rest.matrix.0.0, value: 59292.46541181156, rel: 1.0e-06, abs: 0.19639514660258206}
+- {summary: stiffness_at_rest.matrix.0.1, value: 2.546585164964199e-11, rel: 1.0e-06, abs: 0.19639514660258206}
+- {summary: stiffness_at_rest.matrix.0.2, value: 4.190951585769653e-09, rel: 1.0e-06, abs: 21.62943838440129}
+- {summary: stiffness_at_rest.matrix.1.0, value: 2.546585164964199e-11, rel: 1.0e-06, abs: 0.19639514660258206}
+- {summary: stiffness_at_rest.matrix.1.1, value: 196395.14660258207, rel: 1.0e-06, abs: 0.19639514660258206}
+- {summary: stiffness_at_rest.matrix.1.2, value: 21629438.38440129, rel: 1.0e-06, abs: 21.62943838440129}
+- {summary: stiffness_at_rest.matrix.2.0, value: 4.190951585769653e-09, rel: 1.0e-06, abs: 21.62943838440129}
+- {summary: stiffness_at_rest.matrix.2.1, value: 21629438.38440129, rel: 1.0e-06, abs: 21.62943838440129}
+- {summary: stiffness_at_rest.matrix.2.2, value: 2951523676.7865753, rel: 1.0e-06, abs: 2951.5236767865754}
+- {summary: lines.0.anchor.x_m, value: 862.3318075767387, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.0.anchor.y_m, value: -1688.5347221256668, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.0.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.0.rest.tension_n, value: 2817660.849788085, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.0.rest.horizontal_span_m, value: 1838.7926612782303, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.0.rest.laid_length_m, value: 1138.622083560712, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.0.equilibrium.tension_n, value: 2817660.849788085, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.1.anchor.x_m, value: 144.8214810592524, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.1.anchor.y_m, value: -1834.0514289185478, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.1.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.1.rest.tension_n, value: 2132201.5403879452, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.1.rest.horizontal_span_m, value: 1823.392685781366, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.1.rest.laid_length_m, value: 1254.1867700316266, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.1.equilibrium.tension_n, value: 2132201.5403879452, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.2.anchor.x_m, value: 47.47549649684211, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.2.anchor.y_m, value: -1831.1037719878998, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.2.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.2.rest.tension_n, value: 1008160.0263329956, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.2.rest.horizontal_span_m, value: 1820.0953200132644, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.2.rest.laid_length_m, value: 1274.488103019105, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.2.equilibrium.tension_n, value: 1008160.0263329956, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.3.anchor.x_m, value: -1910.8764144568984, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.3.anchor.y_m, value: -159.24394072330279, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.3.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.3.rest.tension_n, value: 1370138.6187440592, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.3.rest.horizontal_span_m, value: 1789.2571361173193, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.3.rest.laid_length_m, value: 1413.5057144366554, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.3.equilibrium.tension_n, value: 1370138.6187440592, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.4.anchor.x_m, value: -1927.333689335535, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.4.anchor.y_m, value: 2.2059975368410556e-13, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.4.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.4.rest.tension_n, value: 749121.5202308323, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.4.rest.horizontal_span_m, value: 1797.8794835974363, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.4.rest.laid_length_m, value: 1382.1388023230527, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.4.equilibrium.tension_n, value: 749121.5202308323, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.5.anchor.x_m, value: -1910.8764144568984, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.5.anchor.y_m, value: 159.24394072330324, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.5.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.5.rest.tension_n, value: 1370138.6187440592, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.5.rest.horizontal_span_m, value: 1789.2571361173193, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.5.rest.laid_length_m, value: 1413.5057144366554, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.5.equilibrium.tension_n, value: 1370138.6187440592, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.6.anchor.x_m, value: 47.475496496841764, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.6.anchor.y_m, value: 1831.1037719878998, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.6.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.6.rest.tension_n, value: 1008160.0263329956, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.6.rest.horizontal_span_m, value: 1820.0953200132644, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.6.rest.laid_length_m, value: 1274.488103019105, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.6.equilibrium.tension_n, value: 1008160.0263329956, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.7.anchor.x_m, value: 144.82148105925324, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.7.anchor.y_m, value: 1834.0514289185478, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.7.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.7.rest.tension_n, value: 2132201.5403879452, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.7.rest.horizontal_span_m, value: 1823.392685781366, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.7.rest.laid_length_m, value: 1254.1867700316266, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.7.equilibrium.tension_n, value: 2132201.5403879452, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.8.anchor.x_m, value: 862.3318075767395, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.8.anchor.y_m, value: 1688.5347221256663, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.8.anchor.z_m, value: -300.0, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.8.rest.tension_n, value: 2817660.849788085, rel: 1.0e-06, abs: 2.817660849788085}
+- {summary: lines.8.rest.horizontal_span_m, value: 1838.7926612782303, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.8.rest.laid_length_m, value: 1138.622083560712, rel: 1.0e-06, abs: 0.0019273336893355349}
+- {summary: lines.8.equilibrium.tension_n, value: 2817660.849788085, rel: 1.0e-06, abs: 2.817660849788085}
