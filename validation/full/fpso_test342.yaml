@@ -15,12 +15,15 @@
 # yaw 3 deg, mean tensions 15 % (the issue asks 15 % on average; here each line), tension
 # standard deviations 40 %; offset and yaw standard deviations 40 %. With the case's public-source
 # hull models 15 of the 22 expectations pass; the 7 that FAIL (5 seeds x 3 h, as of this file):
-# the mean bow offset (24.2 m, -43 %: the public-source side loads fall short, as the paper's own
-# run with OCIMF coefficients did, 24.7 m), the yaw std (1.54 deg, +48 %), line 1's mean tension
-# (+17 %), and the tension std of lines 1, 2, 3 and 7 (-57, -60, -69, -43 %: quasi-static lines
+# the mean bow offset (24.2 m, -43 %), the yaw std (1.53 deg, +47 %), line 1's mean tension
+# (+17 %), and the tension std of lines 1, 2, 3 and 7 (-58, -60, -69, -42 %: quasi-static lines
 # miss most of the wave-frequency tension). The mean yaw (-30.1 deg, -2.3 deg) and the average
-# mean-tension error (6 %) meet the targets. See the closing note of issue 5 and
-# tools/fpso_test342.py.
+# mean-tension error (6 %) meet the targets. On the bow offset: the position that the model
+# test's own nine mean tensions imply through the case's line model (least squares, 3 % rms;
+# engine.mooring.inverse) has a bow offset of 29 m, not 42 m (17-33 m over plausible fairlead
+# and chain choices), so no load model can bring the offset within 15 % without spoiling the
+# tensions; the simulated 24.2 m is -17 % of that implied offset. See the closing note of
+# issue 5 and tools/fpso_test342.py.
 suite: fpso-marintek-test-342-full
 description: >
   Mean and standard deviation of the bow offset, the heading and the nine line tensions over
