@@ -12,6 +12,7 @@ each tension's standard deviation.
     python tools/fpso_test342.py                 # the case as it is: 5 seeds x 3 h
     python tools/fpso_test342.py --variants      # plus the three variants
     python tools/fpso_test342.py --duration 600 --seeds 1 2   # a short check
+    python tools/fpso_test342.py --sensitivity   # the tension-implied bow offset vs mooring data
     python tools/fpso_test342.py --json out.json
 
 Nothing is fitted to the test: the case's inputs are chosen once (see its assumptions).
@@ -223,6 +224,12 @@ def implied_by_test(case, sim: dict[str, Any]) -> dict[str, Any]:  # type: ignor
     at the tension-implied position is close to the simulation's, the gap is between the test's
     offset and its tensions under the case's mooring data (fairleads, chain, tracked point:
     none published), not in the environmental loads."""
+    mean = sim["summary"]["simulated_mean"]
+    return implied_position(case, [mean["x_m"], mean["y_m"], np.radians(mean["heading_deg"])])
+
+
+def implied_position(case, start: list[float]) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+    """:func:`implied_by_test` from a starting position (X m, Y m, heading rad)."""
     from engine.mooring.inverse import position_from_tensions
     from moorlab.analysis.static import solve_rest
     from moorlab.analysis.translate import resolve_mooring
@@ -230,8 +237,6 @@ def implied_by_test(case, sim: dict[str, Any]) -> dict[str, Any]:  # type: ignor
     resolved = resolve_mooring(case)
     counts = np.array([ln.count for ln in case.mooring.lines], dtype=float)
     per_leg = np.array(MODEL_TEST["mean"]["tension_kN"]) * 1e3 / counts
-    mean = sim["summary"]["simulated_mean"]
-    start = [mean["x_m"], mean["y_m"], np.radians(mean["heading_deg"])]
     got = position_from_tensions(resolved.system, per_leg, start)
     rest = solve_rest(resolved)
     bow = next(p for p in case.vessel.reported_points if p.name == "bow")
@@ -251,6 +256,40 @@ def implied_by_test(case, sim: dict[str, Any]) -> dict[str, Any]:  # type: ignor
         "rms_tension_error": got.rms_relative_error,
         "bow_offset_m": offset(q),
     }
+
+
+#: Mooring choices the case had to make (none published), varied one at a time.
+MOORING_VARIANTS: dict[str, dict[str, Any]] = {
+    "as in the case": {},
+    "fairleads at the keel (z -16 m)": {"fairlead_z_m": -16.0},
+    "fairleads at the waterline (z 0 m)": {"fairlead_z_m": 0.0},
+    "fairleads on deck (z +10.6 m)": {"fairlead_z_m": 10.6},
+    "bow fairleads 15 m further aft": {"bow_dx_m": -15.0},
+    "bow fairleads 10 m further forward": {"bow_dx_m": 10.0},
+    "studlink instead of studless chain": {"chain": "chain_studlink"},
+}
+
+
+def mooring_sensitivity() -> dict[str, dict[str, Any]]:
+    """The tension-implied position and bow offset for each of :data:`MOORING_VARIANTS` (the
+    anchors placed again from the pretensions in each)."""
+    import yaml
+
+    from moorlab.case import Case
+
+    out = {}
+    for name, v in MOORING_VARIANTS.items():
+        data = yaml.safe_load(CASE.read_text())
+        for ln in data["mooring"]["lines"]:
+            if "fairlead_z_m" in v:
+                ln["fairlead"]["z_m"] = v["fairlead_z_m"]
+            if "bow_dx_m" in v and ln["fairlead"]["x_m"] > 0:
+                ln["fairlead"]["x_m"] += v["bow_dx_m"]
+            if "chain" in v:
+                for seg in ln["segments"]:
+                    seg["material"]["kind"] = v["chain"]
+        out[name] = implied_position(Case.model_validate(data), [25.0, 85.0, np.radians(-30.0)])
+    return out
 
 
 def run(duration_s: float | None, seeds: list[int] | None, **switches: bool) -> dict[str, Any]:
@@ -278,6 +317,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--duration", type=float, default=None, help="s (default: the case's)")
     parser.add_argument("--seeds", type=int, nargs="+", default=None)
     parser.add_argument("--variants", action="store_true", help="also run the three variants")
+    parser.add_argument(
+        "--sensitivity",
+        action="store_true",
+        help="also the tension-implied bow offset under other mooring choices",
+    )
     parser.add_argument("--json", type=Path, default=None, help="write the numbers here")
     args = parser.parse_args(argv)
     base = run(args.duration, args.seeds)
@@ -299,6 +343,16 @@ def main(argv: list[str] | None = None) -> int:
         f"{100 * (base['mean']['bow_offset_m'] / imp['bow_offset_m'] - 1):+.0f} % of the implied"
     )
     out: dict[str, Any] = {"base": base, "errors": err}
+    if args.sensitivity:
+        sens = mooring_sensitivity()
+        print("\ntension-implied bow offset under other mooring choices (test: 42.2 m):")
+        for name, r in sens.items():
+            print(
+                f"  {name:38s} {r['bow_offset_m']:5.1f} m  (X {r['x_m']:.1f} m, Y {r['y_m']:.1f}"
+                f" m, heading {r['heading_deg']:.1f} deg; rms tension error "
+                f"{100 * r['rms_tension_error']:.1f} %)"
+            )
+        out["sensitivity"] = sens
     if args.variants:
         runs = {"base": base}
         for name, sw in VARIANTS.items():

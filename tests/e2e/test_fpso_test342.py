@@ -65,6 +65,16 @@ def test_short_comparison_table() -> None:
     assert set(err["targets"]) >= {"mean bow offset within 15 %", "mean yaw within 3 deg"}
 
 
+def test_tension_implied_bow_offset_under_other_mooring_choices() -> None:
+    """Whatever the unpublished fairleads and chain (within plausible choices), the model test's
+    mean tensions imply a bow offset well below its measured 42.2 m."""
+    sens = tool().mooring_sensitivity()
+    assert len(sens) == 7
+    for name, r in sens.items():
+        assert r["rms_tension_error"] < 0.05, name
+        assert 15.0 < r["bow_offset_m"] < 0.85 * 42.2, name
+
+
 def short_case() -> dict:
     data = yaml.safe_load(CASE.read_text())
     data["analysis"].update(
