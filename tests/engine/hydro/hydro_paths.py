@@ -1,22 +1,21 @@
 """Where the shared third-party hydrodynamic data live (``../shared/data`` beside the repo).
 
 The data are not the project's (shared/data/README.md): tests read them in place. A test that
-needs them skips, saying why, only when the folder is absent (it is present in CI).
+needs them skips, saying why, only when the folder is absent, and fails then under CI
+(:mod:`tests.shared_folder`).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
+from tests.shared_folder import SHARED, require
 
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "data"
+DATA = SHARED / "data"
 WAMIT = DATA / "wamit"
 CAPYTAINE = DATA / "capytaine"
 
 
 def require_data() -> Path:
-    """The shared data folder; skip the calling test if it is absent."""
-    if not DATA.is_dir():
-        pytest.skip(f"shared hydrodynamic data folder {DATA} is absent (it is present in CI)")
-    return DATA
+    """The shared data folder; skip the calling test if it is absent (fail under CI)."""
+    return require(DATA, "shared hydrodynamic data folder")

@@ -15,12 +15,13 @@ import pytest
 
 from engine.mooring.equilibrium import restoring_curve, solve_equilibrium
 from engine.mooring.system import mooring_loads, stiffness_fd, stiffness_matrix
+from tests.shared_folder import SHARED, require
 
-SHARED = Path(__file__).resolve().parents[3] / "../shared"
 
-pytestmark = pytest.mark.skipif(
-    not SHARED.is_dir(), reason=f"shared case folder {SHARED} is absent"
-)
+@pytest.fixture(autouse=True)
+def _shared_case_folder() -> None:
+    """Skip where ../shared is absent; fail under CI."""
+    require(SHARED, "shared case folder")
 
 
 def _fixture_module():
