@@ -254,6 +254,28 @@ def _refinement(ex: float, ez: float, rtol: float, nz: int) -> tuple[bool, bool]
     return refine_x, refine_z
 
 
+def _ranges(
+    x_range: tuple[float, float],
+    z_range: float | tuple[float, float],
+    who: str,
+    *,
+    empty_x: bool = False,
+) -> tuple[float, float, float, float]:
+    """(x_lo, x_hi, z_lo, z_hi) from a span range and a height or height range (m), checked:
+    ``0 <= x_lo < x_hi`` (``<=`` with ``empty_x``) and ``0 <= z_lo <= z_hi``."""
+    x_lo, x_hi = (float(v) for v in x_range)
+    z_pair = np.atleast_1d(np.asarray(z_range, dtype=float))
+    z_lo, z_hi = float(z_pair[0]), float(z_pair[-1])
+    x_ok = x_lo <= x_hi if empty_x else x_lo < x_hi
+    if not (0 <= x_lo and x_ok) or not (0 <= z_lo <= z_hi):
+        lt = "<=" if empty_x else "<"
+        raise EngineInputError(
+            f"{who} needs 0 <= x_min {lt} x_max and 0 <= z_min <= z_max (m); got "
+            f"x_range={x_range}, z_range={z_range}"
+        )
+    return x_lo, x_hi, z_lo, z_hi
+
+
 def build_line_table(
     line: LineSpec | Segment | Mapping[str, float],
     x_range: tuple[float, float],
@@ -292,14 +314,7 @@ def build_line_table(
         With ``max_rel_error`` measured against full solves at off-grid points.
     """
     spec = _as_spec(line)
-    x_lo, x_hi = (float(v) for v in x_range)
-    z_pair = np.atleast_1d(np.asarray(z_range, dtype=float))
-    z_lo, z_hi = float(z_pair[0]), float(z_pair[-1])
-    if not (0 <= x_lo < x_hi) or not (0 <= z_lo <= z_hi):
-        raise EngineInputError(
-            f"build_line_table needs 0 <= x_min < x_max and 0 <= z_min <= "
-            f"z_max (m); got x_range={x_range}, z_range={z_range}"
-        )
+    x_lo, x_hi, z_lo, z_hi = _ranges(x_range, z_range, "build_line_table")
     nz = 1 if z_hi == z_lo else max(nz, 2)
     while True:
         xs, zs = np.linspace(x_lo, x_hi, nx), np.linspace(z_lo, z_hi, nz)
@@ -348,14 +363,7 @@ def _lattice_table(
     """The lattice table and its errors (x, z, both); see `build_lattice_table`."""
     if not is_dyadic(dx):
         raise EngineInputError(f"lattice spacing dx must be a power of two (m); got {dx!r}")
-    z_pair = np.atleast_1d(np.asarray(z_range, dtype=float))
-    z_lo, z_hi = float(z_pair[0]), float(z_pair[-1])
-    x_lo, x_hi = (float(v) for v in x_range)
-    if not (0 <= x_lo <= x_hi) or not (0 <= z_lo <= z_hi):
-        raise EngineInputError(
-            f"build_lattice_table needs 0 <= x_min <= x_max and 0 <= z_min <= z_max (m); got "
-            f"x_range={x_range}, z_range={z_range}"
-        )
+    x_lo, x_hi, z_lo, z_hi = _ranges(x_range, z_range, "build_lattice_table", empty_x=True)
     i0, i1 = lattice_indices(x_lo, x_hi, dx, margin)
     xs = dx * np.arange(i0, i1 + 1, dtype=np.float64)
     if z_hi == z_lo:
@@ -519,14 +527,7 @@ def fit_lattice_spacing(
         powers of two; ``dz`` is 1.0 for a single height) and ``max_rel_error`` its measured error.
     """
     spec = _as_spec(line)
-    x_lo, x_hi = (float(v) for v in x_range)
-    z_pair = np.atleast_1d(np.asarray(z_range, dtype=float))
-    z_lo, z_hi = float(z_pair[0]), float(z_pair[-1])
-    if not (0 <= x_lo < x_hi) or not (0 <= z_lo <= z_hi):
-        raise EngineInputError(
-            f"fit_lattice_spacing needs 0 <= x_min < x_max and 0 <= z_min <= z_max (m); got "
-            f"x_range={x_range}, z_range={z_range}"
-        )
+    x_lo, x_hi, z_lo, z_hi = _ranges(x_range, z_range, "fit_lattice_spacing")
     dx = 2.0 ** math.floor(math.log2((x_hi - x_lo) / max(nx - 1, 1)))
     dz = 1.0 if z_hi == z_lo else 2.0 ** math.floor(math.log2((z_hi - z_lo) / max(nz - 1, 1)))
     table, ok = _refine_lattice(

@@ -25,6 +25,7 @@ from engine.mooring.system import MooringSystem, TableLine, mooring_loads, stiff
 from engine.mooring.tables import build_line_table
 from engine.solver.forces import ForceModel, LoopMooring, drift_table_array, periodic_table
 from engine.solver.problem import FlowLoadModel, TimeDomainProblem, WaveModel
+from engine.solver.wave_frequency import span_margin
 
 FloatArray = NDArray[np.float64]
 TABLE_LINE_CELLS = 4096
@@ -71,7 +72,7 @@ def loop_mooring(
     """Line tables of H(span) at each LF fairlead height, spans q_ref's +- margin (m)."""
     loads = mooring_loads(system, q_ref)
     span0, z0 = loads.span, loads.z_span
-    m = 0.3 * system.depth if margin is None else float(margin)
+    m = span_margin(system, margin)
     cells, nx = [], []
     lo = np.maximum(span0 - m, 1e-3 * span0)
     hi = span0 + m
@@ -373,39 +374,36 @@ def slow_drift_series(w: WaveModel, n_b: int, t_half: FloatArray, q_ref: FloatAr
         sel = comp.direction[0] == d
         om, amp, ph = comp.omega[:, sel], comp.amplitude[:, sel], phase[:, sel]
         beta = d - q_ref[2]
-        if full:
-            assert w.qtf is not None
-            qtf = w.qtf
-            tq = np.asarray(qtf(om, beta))
-            if tq.shape != om.shape + (om.shape[1], 3):
-                raise EngineInputError(
-                    f"waves.qtf(omega, beta) must return shape {om.shape + (om.shape[1], 3)}, "
-                    f"got {tq.shape}"
-                )
-            if linear:
-                tq = np.concatenate(
-                    [tq, (np.asarray(qtf(om, beta + h)) - np.asarray(qtf(om, beta - h))) / (2 * h)],
-                    axis=-1,
-                )
+
+        def coeffs(b: float, om: FloatArray = om) -> FloatArray:
+            """The full QTF (B, N, N, 3) or the drift diagonal (B, N, 3) at heading b."""
+            if full:
+                assert w.qtf is not None
+                return np.asarray(w.qtf(om, b))
+            assert w.drift is not None
+            return np.asarray(w.drift(om, np.full(om.shape, b)))
+
+        c = coeffs(beta)
+        want = om.shape + ((om.shape[1], 3) if full else (3,))
+        if c.shape != want:
+            what = "qtf" if full else "drift"
+            raise EngineInputError(
+                f"waves.{what}(omega, beta) must return shape {want}, got {c.shape}"
+            )
+        if linear:  # and the heading derivative, by central differences
+            c = np.concatenate([c, (coeffs(beta + h) - coeffs(beta - h)) / (2.0 * h)], axis=-1)
+        if full:  # one member at a time: a member's series does not depend on the batch
             f = np.concatenate(
                 [
-                    slow_drift_direct(om[b], amp[b : b + 1], ph[b : b + 1], tq[b], t_half)
+                    slow_drift_direct(om[b], amp[b : b + 1], ph[b : b + 1], c[b], t_half)
                     for b in range(n_b)
                 ]
             )
-            mean = np.einsum(
-                "sn,snk->sk", amp**2, np.diagonal(tq, axis1=1, axis2=2).real.transpose(0, 2, 1)
-            )
+            diag = np.diagonal(c, axis1=1, axis2=2).real.transpose(0, 2, 1)  # (B, N, K)
         else:
-            assert w.drift is not None
-            drift = w.drift
-            diag = np.asarray(drift(om, np.full(om.shape, beta)))
-            if linear:
-                hi = np.asarray(drift(om, np.full(om.shape, beta + h)))
-                lo = np.asarray(drift(om, np.full(om.shape, beta - h)))
-                diag = np.concatenate([diag, (hi - lo) / (2.0 * h)], axis=-1)
-            f = slow_drift_newman(om, amp, ph, diag, dt=dh, n_t=t_half.size)
-            mean = np.einsum("sn,snk->sk", amp**2, diag)
+            f = slow_drift_newman(om, amp, ph, c, dt=dh, n_t=t_half.size)
+            diag = c
+        mean = np.einsum("sn,snk->sk", amp**2, diag)
         total += f - mean[:, None, :]
     return np.ascontiguousarray(np.transpose(total, (1, 2, 0)))
 

@@ -192,6 +192,16 @@ class ReferenceRange:
         return a <= x_lo and x_hi <= b and c <= z_lo and z_hi <= d
 
 
+#: Default half-width of the spans tabulated around each line's reference span, x depth.
+SPAN_MARGIN_DEPTHS = 0.3
+
+
+def span_margin(system: MooringSystem, margin_m: float | None) -> float:
+    """Half-width (m) of the tabulated spans: ``margin_m``, default SPAN_MARGIN_DEPTHS x depth
+    (the loop tables and the post-loop tension tables use the same)."""
+    return SPAN_MARGIN_DEPTHS * system.depth if margin_m is None else float(margin_m)
+
+
 def reference_ranges(
     system: MooringSystem, q_ref: FloatArray, span_margin_m: float | None
 ) -> list[ReferenceRange | None]:
@@ -208,7 +218,7 @@ def reference_ranges(
     position q_ref.
     """
     loads = mooring_loads(system, q_ref)
-    m = 0.3 * system.depth if span_margin_m is None else float(span_margin_m)
+    m = span_margin(system, span_margin_m)
     dz_m = HEAVE_MARGIN_FRACTION * system.depth
     out: list[ReferenceRange | None] = []
     for k, line in enumerate(system.lines):
