@@ -27,12 +27,29 @@ class _Terminated(Exception):
     """SIGTERM arrived: unwind so that the worker processes are stopped."""
 
 
+def python_command(*args: str) -> list[str]:
+    """``python -P -m ...``: the working directory is not put on ``sys.path``.
+
+    Without ``-P`` a folder named ``moorlab`` in the working directory (the clone, when the
+    service is started from the folder that holds it) shadows the installed package: the worker
+    would import the repository folder as a namespace package and find no bundled data.
+    """
+    return [sys.executable, "-P", "-m", *args]
+
+
+def child_environment() -> dict[str, str]:
+    """The environment of the service's child processes: ``PYTHONSAFEPATH`` keeps the working
+    directory off ``sys.path`` in their own children too (the job processes)."""
+    return {**os.environ, "PYTHONSAFEPATH": "1"}
+
+
 def worker_command(database_url: str) -> list[str]:
-    return [sys.executable, "-m", "moorlab.cli", "worker", "--database", database_url]
+    return python_command("moorlab.cli", "worker", "--database", database_url)
 
 
 def start_workers(database_url: str, n: int) -> list[subprocess.Popen[bytes]]:
-    return [subprocess.Popen(worker_command(database_url)) for _ in range(n)]
+    env = child_environment()
+    return [subprocess.Popen(worker_command(database_url), env=env) for _ in range(n)]
 
 
 def stop_processes(procs: list[subprocess.Popen[Any]], grace_s: float = STOP_GRACE_S) -> None:
@@ -154,9 +171,7 @@ def demo(
         err.write(f"starting moorlab on {base} (one worker, database {database_url})\n")
         with open(log_path, "wb") as log_file:
             proc = subprocess.Popen(
-                [
-                    sys.executable,
-                    "-m",
+                python_command(
                     "moorlab.cli",
                     "serve",
                     "--host",
@@ -167,10 +182,10 @@ def demo(
                     "1",
                     "--database",
                     database_url,
-                ],
+                ),
                 stdout=log_file,
                 stderr=subprocess.STDOUT,
-                env={**os.environ, "PYTHONUNBUFFERED": "1"},
+                env={**child_environment(), "PYTHONUNBUFFERED": "1"},
             )
             try:
                 wait_ready(base, proc)

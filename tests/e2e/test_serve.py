@@ -106,3 +106,27 @@ def test_demo_runs_to_completion(tmp_path: Path) -> None:
     assert not list(tmp_path.iterdir()), "the demo leaves nothing in the working directory"
     with pytest.raises(httpx.HTTPError):
         httpx.get(f"http://127.0.0.1:{port}/healthz", timeout=1)
+
+
+def test_serve_from_the_folder_that_holds_a_clone(tmp_path: Path) -> None:
+    """Issue 12, item 1: ``moorlab serve`` run in a folder holding a ``moorlab`` folder (the
+    clone) must not let the workers import that folder as the package: the job names the bundled
+    database and fails with "bundled databases: none" if they do."""
+    clone = tmp_path / "moorlab"
+    (clone / "moorlab").mkdir(parents=True)  # the clone's package folder, shadowing candidates
+    (clone / "engine").mkdir()
+    (clone / "README.md").write_text("a clone\n")
+    case = yaml.safe_load((ROOT / "examples" / "fpso_dicas_decay.yaml").read_text())
+    assert case["vessel"]["hydrodynamics"]["database"]  # the example names a bundled database
+    with (
+        serving(tmp_path, f"sqlite:///{tmp_path / 'db.sqlite'}") as (base, _proc),
+        httpx.Client(base_url=base, timeout=10) as c,
+    ):
+        r = c.post("/v1/jobs", json={"case": case})
+        assert r.status_code == 202, r.text
+        location = r.headers["location"]
+        deadline = time.monotonic() + 90
+        while (job := c.get(location).json())["state"] not in ("succeeded", "failed"):
+            assert time.monotonic() < deadline, job
+            time.sleep(0.2)
+        assert job["state"] == "succeeded", job["error"]
