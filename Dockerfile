@@ -10,6 +10,7 @@ WORKDIR /src
 COPY pyproject.toml README.md ./
 COPY engine ./engine
 COPY moorlab ./moorlab
+COPY store ./store
 COPY workers ./workers
 COPY app ./app
 RUN pip install . && rm -rf /src

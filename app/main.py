@@ -20,7 +20,7 @@ from app.api.routes import cases, health, jobs, results, schema, studies
 from app.problems import PROBLEM_MEDIA_TYPE, TITLES, TYPE_BASE, install_problem_handlers
 from moorlab.case import Case
 from moorlab.settings import Settings
-from workers import db
+from store import db
 
 log = logging.getLogger("moorlab.api")
 

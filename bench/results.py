@@ -91,8 +91,8 @@ def _store_job(url: str, x: np.ndarray) -> tuple[str, float, float]:
     from moorlab.analysis.post import time_spectra, time_statistics
     from moorlab.case import load_case
     from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
-    from workers import queue, store
-    from workers.db import create_db_engine, make_session_factory, migrate
+    from store import cases, jobs, queue
+    from store.db import create_db_engine, make_session_factory, migrate
 
     names = [
         f"{g}.{k}.{q}"
@@ -119,10 +119,10 @@ def _store_job(url: str, x: np.ndarray) -> tuple[str, float, float]:
     engine = create_db_engine(url)
     migrate(engine)
     session = make_session_factory(engine)()
-    case = store.create_case(
+    case = cases.create_case(
         session=session, owner="public", case=load_case("examples/fpso_dicas_static.yaml")
     )
-    job, _ = store.submit_job(session=session, owner="public", case_id=case.id)
+    job, _ = jobs.submit_job(session=session, owner="public", case_id=case.id)
     claim = queue.claim_next(engine=engine, worker_id="bench", lease_seconds=3600)
     assert claim is not None
     t0 = time.perf_counter()

@@ -68,7 +68,7 @@ def stop_processes(procs: list[subprocess.Popen[Any]], grace_s: float = STOP_GRA
 
 
 def migrate_database(database_url: str) -> None:
-    from workers.db import create_db_engine, migrate
+    from store.db import create_db_engine, migrate
 
     engine = create_db_engine(database_url)
     try:

@@ -24,7 +24,7 @@ DEFAULT_POSTGRES_URL = "postgresql+psycopg://postgres@127.0.0.1:5432/test"
 @pytest.fixture(scope="session")
 def postgres_url() -> Iterator[str]:
     """URL of an empty, migrated PostgreSQL database private to this test session."""
-    from workers.db import create_db_engine, migrate, normalise_url
+    from store.db import create_db_engine, migrate, normalise_url
 
     admin_url = normalise_url(os.environ.get(POSTGRES_URL_ENV, DEFAULT_POSTGRES_URL))
     admin = create_engine(admin_url, isolation_level="AUTOCOMMIT")
@@ -70,7 +70,7 @@ def _empty_postgres(url: str) -> None:
 def database_url(request: pytest.FixtureRequest, tmp_path) -> str:  # type: ignore[no-untyped-def]
     """URL of an empty, migrated database: a SQLite file, or the session's PostgreSQL database."""
     if request.param == "sqlite":
-        from workers.db import create_db_engine, migrate
+        from store.db import create_db_engine, migrate
 
         url = f"sqlite:///{tmp_path / 'moorlab.db'}"
         engine = create_db_engine(url)
@@ -85,7 +85,7 @@ def database_url(request: pytest.FixtureRequest, tmp_path) -> str:  # type: igno
 @pytest.fixture
 def sqlite_url(tmp_path) -> str:  # type: ignore[no-untyped-def]
     """URL of an empty, migrated SQLite file database (for tests that need only one backend)."""
-    from workers.db import create_db_engine, migrate
+    from store.db import create_db_engine, migrate
 
     url = f"sqlite:///{tmp_path / 'moorlab.db'}"
     engine = create_db_engine(url)
@@ -96,8 +96,8 @@ def sqlite_url(tmp_path) -> str:  # type: ignore[no-untyped-def]
 
 @pytest.fixture
 def db_engine(database_url: str):  # type: ignore[no-untyped-def]
-    """A ``workers.db`` engine on ``database_url`` (disposed afterwards)."""
-    from workers.db import create_db_engine
+    """A ``store.db`` engine on ``database_url`` (disposed afterwards)."""
+    from store.db import create_db_engine
 
     engine = create_db_engine(database_url)
     yield engine
@@ -107,8 +107,18 @@ def db_engine(database_url: str):  # type: ignore[no-untyped-def]
 @pytest.fixture
 def db_session(db_engine):  # type: ignore[no-untyped-def]
     """A session on ``db_engine`` (closed afterwards; store functions commit their own work)."""
-    from workers.db import make_session_factory
+    from store.db import make_session_factory
 
     session = make_session_factory(db_engine)()
     yield session
     session.close()
+
+
+@pytest.fixture(scope="session")
+def fpso_case():  # type: ignore[no-untyped-def]
+    """The FPSO DICAS static example case (``examples/fpso_dicas_static.yaml``)."""
+    from pathlib import Path
+
+    from moorlab.case import load_case
+
+    return load_case(Path(__file__).resolve().parents[1] / "examples" / "fpso_dicas_static.yaml")

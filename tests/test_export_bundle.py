@@ -21,9 +21,9 @@ import pytest
 
 from moorlab import export
 from moorlab.case import load_case
+from store.db import create_db_engine, make_session_factory
 from tests.app.conftest import EXAMPLE, make_client
-from tests.workers.test_result_reads import make_time_result, store_result
-from workers.db import create_db_engine, make_session_factory
+from tests.store.test_result_reads import make_time_result, store_result
 
 RESULT = make_time_result(n_seeds=2, n_samples=5000)
 GROUPS = {"vessel": ["vessel.x", "vessel.y"], "line": ["line.1.tension", "line.2.tension"],

@@ -1,7 +1,7 @@
-"""The job store, the queue and the worker processes.
+"""The worker processes: claim a job from the store, run it in a child process, store the outcome.
 
-``workers.db`` opens the database and migrates it, ``workers.models`` holds the tables,
-``workers.store`` the service functions the API calls, ``workers.queue`` the claim/lease/complete
-protocol and ``workers.runner`` the worker process (``python -m workers``). This package imports
-``engine`` and ``moorlab`` but never the web layer.
+``workers.runner`` is the worker loop (``python -m workers`` / ``moorlab worker``) and
+``workers.child`` the job child process that runs the analysis. Jobs, results and the queue
+protocol live in :mod:`store`. This package imports ``store``, ``moorlab`` and (in the child)
+the engine through the analyses, never the web layer.
 """

@@ -28,9 +28,9 @@ from typing import Any
 from sqlalchemy import Engine
 
 from moorlab.settings import Settings, get_settings
-from workers import queue
+from store import queue
+from store.db import create_db_engine, migrate
 from workers.child import ChildSpec, child_main, debug_delay_from_env
-from workers.db import create_db_engine, migrate
 
 log = logging.getLogger("workers.runner")
 

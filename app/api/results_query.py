@@ -16,11 +16,11 @@ from app.api.routes.jobs import find_job
 from app.problems import ProblemError
 from moorlab import export
 from moorlab.results import select_channels
-from workers import result_reads, store
-from workers.db import make_session_factory
+from store import records, result_reads
+from store.db import make_session_factory
 
 
-def succeeded_job(session: Session, owner: str, job_id: str) -> store.JobRecord:
+def succeeded_job(session: Session, owner: str, job_id: str) -> records.JobRecord:
     """The job, or a 404 (unknown) / 409 (not succeeded: the problem says its state)."""
     rec = find_job(session, owner, job_id)
     if rec.state != "succeeded":
@@ -39,7 +39,7 @@ def succeeded_job(session: Session, owner: str, job_id: str) -> store.JobRecord:
     return rec
 
 
-def cached(request: Request, job: store.JobRecord, build: Callable[[], Response]) -> Response:
+def cached(request: Request, job: records.JobRecord, build: Callable[[], Response]) -> Response:
     """Answer 304 when the client holds the current version, else ``build()`` with an ETag."""
     query = "&".join(sorted(f"{k}={v}" for k, v in request.query_params.multi_items()))
     key = f"{job.id}|{job.finished_at}|{request.url.path}|{query}"
@@ -54,7 +54,7 @@ def cached(request: Request, job: store.JobRecord, build: Callable[[], Response]
 
 
 def result_meta(session: Session, job_id: str) -> dict[str, Any]:
-    meta = store.get_result_meta(session=session, job_id=job_id)
+    meta = result_reads.get_result_meta(session=session, job_id=job_id)
     if meta is None:
         raise ProblemError(
             404, f"job {job_id} succeeded but its result is missing", kind="no-result"
@@ -199,7 +199,7 @@ def window_response(
             headers=_attachment(job_id, block_meta["name"]),
         )
     x, data = _read(
-        store.read_series,
+        result_reads.read_series,
         session=session,
         job_id=job_id,
         block=block_meta["name"],
@@ -229,7 +229,7 @@ DEFAULT_POINTS = 1000
 def _read(reader: Callable[..., Any], **kwargs: Any) -> Any:
     try:
         return reader(**kwargs)
-    except (KeyError, store.ResultNotFound) as exc:
+    except (KeyError, records.ResultNotFound) as exc:
         raise ProblemError(404, f"no such data: {exc}", kind="no-such-block") from exc
 
 
@@ -239,7 +239,7 @@ def stream_series_csv(
     seeds: list[int],
     pieces: Iterator[tuple[int, Any, dict[str, Any]]],
 ) -> Iterator[str]:
-    """Series CSV from ``store.iter_series`` pieces: one table, or a ``# seed N`` section per
+    """Series CSV from ``result_reads.iter_series`` pieces: one table, or a ``# seed N`` section per
     seed; a seed without samples in the window gets its header alone."""
     header = export.header_line(axis, infos)
     names = [c["name"] for c in infos]
@@ -368,7 +368,7 @@ def spectra_response(
     # the factor from the stored abscissa to the requested one (f -> omega: 2 pi)
     factor = 1.0 if wanted == native else (_TWO_PI if wanted == "rad/s" else 1.0 / _TWO_PI)
     x, data = _read(
-        store.read_spectra,
+        result_reads.read_spectra,
         session=session,
         job_id=job_id,
         block=block_meta["name"],
@@ -439,7 +439,7 @@ def store_reader(factory: sessionmaker[Session], job_id: str) -> export.BlockRea
             )
             return ((x, [d[n] for n in names]) for _, x, d in pieces)
         with factory() as session:
-            x, d = store.read_spectra(
+            x, d = result_reads.read_spectra(
                 session=session,
                 job_id=job_id,
                 block=str(block["name"]),

@@ -21,7 +21,7 @@ from app.api.deps import CurrentOwner
 from app.api.models import FINISHED_STATES
 from app.api.routes.jobs import job_public
 from app.problems import ProblemError, problem_responses
-from workers import store
+from store import jobs, records
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
@@ -30,10 +30,10 @@ KEEPALIVE_S = 15.0
 STREAM_LIFETIME_S = 600.0
 
 
-def _read(factory: Callable[[], Session], owner: str, job_id: str) -> store.JobRecord | None:
+def _read(factory: Callable[[], Session], owner: str, job_id: str) -> records.JobRecord | None:
     session = factory()
     try:
-        return store.get_job(session=session, owner=owner, job_id=job_id)
+        return jobs.get_job(session=session, owner=owner, job_id=job_id)
     finally:
         session.close()
 
@@ -62,7 +62,7 @@ async def job_events(request: Request, job_id: str, owner: CurrentOwner) -> Stre
         raise ProblemError(404, f"no job with id {job_id!r}", kind="job-not-found")
 
     async def stream() -> AsyncIterator[str]:
-        rec: store.JobRecord | None = first
+        rec: records.JobRecord | None = first
         last, n = "", 0
         started = quiet_since = time.monotonic()
         yield "retry: 2000\n\n"

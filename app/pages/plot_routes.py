@@ -21,7 +21,7 @@ from app.pages.plan import plan_geometry
 from app.pages.plot_specs import TIME_BLOCK, available_plots, find_plot
 from app.problems import ProblemError, problem_responses
 from moorlab.results import select_channels
-from workers import store
+from store import cases, records, result_reads
 
 router = APIRouter(prefix="/v1/jobs/{job_id}/plots", tags=["results"])
 
@@ -43,11 +43,11 @@ End = Annotated[float | None, Query(description="Last abscissa drawn")]
 
 
 def job_plots(
-    session: Session, owner: str, job: store.JobRecord
+    session: Session, owner: str, job: records.JobRecord
 ) -> tuple[dict[str, Any], list[dict[str, Any]], dict[str, Any] | None]:
     """The result metadata, its plots and the plan geometry (None without anchors)."""
     meta = result_meta(session, job.id)
-    case = store.get_case(session=session, owner=owner, case_id=job.case_id)
+    case = cases.get_case(session=session, owner=owner, case_id=job.case_id)
     geometry = plan_geometry(case.case if case else {}, meta.get("summary", {}))
     return meta, available_plots(meta, has_plan=geometry is not None), geometry
 
@@ -89,7 +89,7 @@ def _trajectories(session: Session, job_id: str, meta: dict[str, Any]) -> dict[s
     if not pairs:
         return {}
     wanted = [c for v in pairs.values() for c in v]
-    _, data = store.read_series(
+    _, data = result_reads.read_series(
         session=session,
         job_id=job_id,
         block=TIME_BLOCK,
@@ -188,7 +188,7 @@ def block_figure(
         fig = _time_envelope_figure(session, job_id, spec, picked, colour_order, seed, start, end)
         if fig is not None:
             return fig
-    reader = store.read_spectra if spec["kind"] == "spectra" else store.read_series
+    reader = result_reads.read_spectra if spec["kind"] == "spectra" else result_reads.read_series
     x, data = reader(
         session=session,
         job_id=job_id,
@@ -224,7 +224,7 @@ def _time_envelope_figure(
     None when the window is short enough to draw sample by sample (fewer than
     ``plots.RAW_PER_BIN`` samples per bin): the band then reaches every peak of the window."""
     names = [c["name"] for c in picked]
-    env = store.read_envelope(
+    env = result_reads.read_envelope(
         session=session,
         job_id=job_id,
         block=spec["block"],

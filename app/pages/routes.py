@@ -27,7 +27,7 @@ from app.pages.templating import templates
 from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
 from app.problems import ProblemError
 from moorlab import export
-from workers import store
+from store import cases, jobs, result_reads
 
 router = APIRouter(include_in_schema=False)
 
@@ -54,13 +54,13 @@ def jobs_page(
         notice = f"There is no job state {state!r}; showing jobs in every state."
         state = None
     offset = (page - 1) * PAGE_SIZE
-    records, total = store.list_jobs(
+    records, total = jobs.list_jobs(
         session=session, owner=owner, state=state, limit=PAGE_SIZE, offset=offset
     )
     names: dict[str, str] = {}
     for rec in records:
         if rec.case_id not in names:
-            case = store.get_case(session=session, owner=owner, case_id=rec.case_id)
+            case = cases.get_case(session=session, owner=owner, case_id=rec.case_id)
             names[rec.case_id] = case.name if case else "(case removed)"
     last_page = max(1, -(-total // PAGE_SIZE))
     return templates.TemplateResponse(
@@ -83,12 +83,12 @@ def jobs_page(
 
 @router.get("/jobs/{job_id}", response_class=HTMLResponse)
 def job_page(request: Request, job_id: str, session: SessionDep, owner: CurrentOwner) -> Response:
-    rec = store.get_job(session=session, owner=owner, job_id=job_id)
+    rec = jobs.get_job(session=session, owner=owner, job_id=job_id)
     if rec is None:
         return templates.TemplateResponse(
             request, "not_found.html", {"what": f"job {job_id}"}, status_code=404
         )
-    case = store.get_case(session=session, owner=owner, case_id=rec.case_id)
+    case = cases.get_case(session=session, owner=owner, case_id=rec.case_id)
     case_json = case.case if case else {}
     job = job_public(rec)
     context: dict[str, Any] = {
@@ -106,9 +106,11 @@ def job_page(request: Request, job_id: str, session: SessionDep, owner: CurrentO
 
 
 def _result_context(session: Session, job_id: str, case_json: dict[str, Any]) -> dict[str, Any]:
-    meta = store.get_result_meta(session=session, job_id=job_id) or {}
+    meta = result_reads.get_result_meta(session=session, job_id=job_id) or {}
     summary = meta.get("summary", {})
-    rows = export.statistics_json_rows(store.get_statistics(session=session, job_id=job_id) or [])
+    rows = export.statistics_json_rows(
+        result_reads.get_statistics(session=session, job_id=job_id) or []
+    )
     descriptions = {c["name"]: c.get("description", "") for c in meta.get("channels", [])}
     geometry = plan_geometry(case_json, summary)
     plots = available_plots(meta, has_plan=geometry is not None)

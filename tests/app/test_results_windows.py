@@ -1,7 +1,7 @@
 """Results endpoints on a stored time-domain result: windows, decimation, envelopes, spectra,
 statistics per seed and aggregated, ETags, and streamed CSV measured against the record's size.
 
-The result is the synthetic one of ``tests.workers.test_result_reads`` (statistics and spectra
+The result is the synthetic one of ``tests.store.test_result_reads`` (statistics and spectra
 from ``moorlab.analysis.post``), stored through the real queue in the app's SQLite database.
 """
 
@@ -21,11 +21,11 @@ import pytest
 from app.api.results_query import stream_series_csv
 from moorlab.case import load_case
 from moorlab.results import AnalysisResult
+from store import result_reads
+from store.db import create_db_engine, make_session_factory
 from tests.app.conftest import EXAMPLE, make_client
 from tests.app.test_cases import assert_problem, fields
-from tests.workers.test_result_reads import make_time_result, store_result
-from workers import result_reads, store
-from workers.db import create_db_engine, make_session_factory
+from tests.store.test_result_reads import make_time_result, store_result
 
 TIME_RESULT = make_time_result()
 
@@ -268,7 +268,7 @@ def test_large_window_csv_streams_without_loading_the_record(tmp_path: Path) -> 
         job = store_result(engine, session, load_case(EXAMPLE), big)
         block_meta = next(
             b
-            for b in store.get_result_meta(session=session, job_id=job)["series"]
+            for b in result_reads.get_result_meta(session=session, job_id=job)["series"]
             if b["name"] == "time"
         )
         infos, seeds = block_meta["channels"], list(range(6))
@@ -283,7 +283,7 @@ def test_large_window_csv_streams_without_loading_the_record(tmp_path: Path) -> 
                 pass
 
         def whole() -> None:
-            store.read_series(session=session, job_id=job, block="time", channels=names)
+            result_reads.read_series(session=session, job_id=job, block="time", channels=names)
 
         stream()  # warm caches (SQLAlchemy statement cache, imports) outside the measurement
         streamed, loaded = _peak_bytes(stream), _peak_bytes(whole)

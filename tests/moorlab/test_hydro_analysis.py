@@ -199,22 +199,22 @@ def test_bundle_and_result_dir_carry_the_attachment(barge_run, tmp_path: Path) -
 
 
 def test_job_store_keeps_the_attachment(barge_run, sqlite_url: str) -> None:
-    from workers import store
-    from workers.db import create_db_engine, make_session_factory
-    from workers.result_reads import get_attachments
-    from workers.result_store import write_result
+    from store import cases, jobs, result_reads
+    from store.db import create_db_engine, make_session_factory
+    from store.result_reads import get_attachments
+    from store.result_writes import write_result
 
     result, _ = barge_run
     engine = create_db_engine(sqlite_url)
     try:
-        case = store.create_case(
+        case = cases.create_case(
             session=make_session_factory(engine)(), owner="o", case=_case_model()
         )
         session = make_session_factory(engine)()
-        job, _ = store.submit_job(session=session, owner="o", case_id=case.id)
+        job, _ = jobs.submit_job(session=session, owner="o", case_id=case.id)
         with engine.begin() as conn:
             write_result(conn, job_id=job.id, result=result)
-        back = store.load_result(session=session, job_id=job.id)
+        back = result_reads.load_result(session=session, job_id=job.id)
         assert back is not None
         assert back.attachments == result.attachments
         assert get_attachments(session=session, job_id=job.id) == result.attachments

@@ -8,6 +8,8 @@ from typing import Any
 import pytest
 
 from moorlab.case import Case
+from store import cases, jobs, queue
+from store.db import create_db_engine, make_session_factory
 from tests.app.conftest import make_client, run_one_job
 from tests.pages.pages_data import (
     OWNER,
@@ -16,8 +18,6 @@ from tests.pages.pages_data import (
     small_restoring_case,
     store_synthetic_job,
 )
-from workers import queue, store
-from workers.db import create_db_engine, make_session_factory
 
 
 @pytest.fixture(scope="session")
@@ -40,8 +40,8 @@ def site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
         engine = create_db_engine(url)
         session = make_session_factory(engine)()
         data = load_example(STATIC_EXAMPLE)
-        case = store.create_case(session=session, owner=OWNER, case=Case.model_validate(data))
-        failed, _ = store.submit_job(session=session, owner=OWNER, case_id=case.id)
+        case = cases.create_case(session=session, owner=OWNER, case=Case.model_validate(data))
+        failed, _ = jobs.submit_job(session=session, owner=OWNER, case_id=case.id)
         claimed = queue.claim_next(engine=engine, worker_id="pages-test", lease_seconds=60)
         assert claimed is not None and claimed.id == failed.id
         queue.fail(
@@ -51,7 +51,7 @@ def site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
             error="line 3: the equilibrium did not converge after 50 iterations",
             error_kind="engine",
         )
-        queued, _ = store.submit_job(session=session, owner=OWNER, case_id=case.id)
+        queued, _ = jobs.submit_job(session=session, owner=OWNER, case_id=case.id)
         session.close()
         engine.dispose()
         ids["failed"], ids["queued"] = failed.id, queued.id

@@ -16,8 +16,8 @@ import yaml
 
 from moorlab.case import Case
 from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
-from workers import queue, store
-from workers.db import create_db_engine, make_session_factory, migrate
+from store import cases, jobs, queue
+from store.db import create_db_engine, make_session_factory, migrate
 
 ROOT = Path(__file__).resolve().parents[2]
 RESTORING_EXAMPLE = ROOT / "examples" / "fpso_dicas_restoring.yaml"
@@ -114,8 +114,8 @@ def store_synthetic_job(url: str) -> str:
     try:
         data = load_example(STATIC_EXAMPLE)
         data["name"] = "Synthetic time-domain result"
-        case = store.create_case(session=session, owner=OWNER, case=Case.model_validate(data))
-        job, _ = store.submit_job(session=session, owner=OWNER, case_id=case.id)
+        case = cases.create_case(session=session, owner=OWNER, case=Case.model_validate(data))
+        job, _ = jobs.submit_job(session=session, owner=OWNER, case_id=case.id)
     finally:
         session.close()
     claimed = queue.claim_next(engine=engine, worker_id="pages-test", lease_seconds=120)

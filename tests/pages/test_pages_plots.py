@@ -14,8 +14,8 @@ from app import plots
 from app.api.results_query import succeeded_job
 from app.pages import plot_routes
 from app.pages.plot_specs import find_plot
+from store.db import create_db_engine, make_session_factory
 from tests.pages.pages_data import OWNER, synthetic_time_result
-from workers.db import create_db_engine, make_session_factory
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 

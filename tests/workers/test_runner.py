@@ -9,10 +9,10 @@ import pytest
 from sqlalchemy import update
 
 from moorlab.settings import Settings
-from workers import store
+from store import cases, jobs, result_reads
+from store.db import create_db_engine, make_session_factory
+from store.models import CaseRow
 from workers.child import DEBUG_DELAY_ENV
-from workers.db import create_db_engine, make_session_factory
-from workers.models import CaseRow
 from workers.runner import run_worker
 
 OWNER = "alice"
@@ -28,8 +28,8 @@ def session(sqlite_url):  # type: ignore[no-untyped-def]
 
 
 def _submit(session, case, **kw) -> str:  # type: ignore[no-untyped-def]
-    case_id = store.create_case(session=session, owner=OWNER, case=case).id
-    return store.submit_job(session=session, owner=OWNER, case_id=case_id, **kw)[0].id
+    case_id = cases.create_case(session=session, owner=OWNER, case=case).id
+    return jobs.submit_job(session=session, owner=OWNER, case_id=case_id, **kw)[0].id
 
 
 def _settings(**kw) -> Settings:  # type: ignore[no-untyped-def]
@@ -39,7 +39,7 @@ def _settings(**kw) -> Settings:  # type: ignore[no-untyped-def]
 def _wait(session, job_id, pred, timeout_s=15.0):  # type: ignore[no-untyped-def]
     t_end = time.monotonic() + timeout_s
     while time.monotonic() < t_end:
-        job = store.get_job(session=session, owner=OWNER, job_id=job_id)
+        job = jobs.get_job(session=session, owner=OWNER, job_id=job_id)
         if pred(job):
             return job
         time.sleep(0.1)
@@ -49,18 +49,18 @@ def _wait(session, job_id, pred, timeout_s=15.0):  # type: ignore[no-untyped-def
 def test_runs_the_fpso_case_and_stores_its_result(sqlite_url, session, fpso_case) -> None:
     job_id = _submit(session, fpso_case)
     run_worker(sqlite_url, worker_id="t1", once=True, settings=_settings())
-    job = store.get_job(session=session, owner=OWNER, job_id=job_id)
+    job = jobs.get_job(session=session, owner=OWNER, job_id=job_id)
     assert (job.state, job.attempts, job.progress, job.error) == ("succeeded", 1, 1.0, None)
-    result = store.load_result(session=session, job_id=job_id)
+    result = result_reads.load_result(session=session, job_id=job_id)
     assert result.analysis == "static" and result.statistics
 
 
 def test_runs_a_job_on_either_database(database_url, db_session, fpso_case) -> None:
     job_id = _submit(db_session, fpso_case)
     run_worker(database_url, worker_id="t0", once=True, settings=_settings())
-    job = store.get_job(session=db_session, owner=OWNER, job_id=job_id)
+    job = jobs.get_job(session=db_session, owner=OWNER, job_id=job_id)
     assert (job.state, job.worker_id) == ("succeeded", "t0")
-    assert store.get_statistics(session=db_session, job_id=job_id)
+    assert result_reads.get_statistics(session=db_session, job_id=job_id)
 
 
 def test_invalid_case_fails_as_input_error_with_field_and_reason(
@@ -73,7 +73,7 @@ def test_invalid_case_fails_as_input_error_with_field_and_reason(
     session.execute(update(CaseRow).values(case_json=bad))
     session.commit()
     run_worker(sqlite_url, worker_id="t2", once=True, settings=_settings())
-    job = store.get_job(session=session, owner=OWNER, job_id=job_id)
+    job = jobs.get_job(session=session, owner=OWNER, job_id=job_id)
     assert (job.state, job.error_kind) == ("failed", "input")
     assert "shorter than" in job.error and "Traceback" not in job.error
 
@@ -84,7 +84,7 @@ def test_time_limit_stops_the_job(sqlite_url, session, fpso_case, monkeypatch) -
     t0 = time.monotonic()
     run_worker(sqlite_url, worker_id="t3", once=True, settings=_settings())
     assert time.monotonic() - t0 < 10
-    job = store.get_job(session=session, owner=OWNER, job_id=job_id)
+    job = jobs.get_job(session=session, owner=OWNER, job_id=job_id)
     assert (job.state, job.error_kind) == ("failed", "timeout")
     assert "time limit of 1.5 s" in job.error
 
@@ -105,5 +105,5 @@ def test_stop_event_releases_the_running_job(sqlite_url, session, fpso_case, mon
         stop.set()
         worker.join(15)
     assert not worker.is_alive()
-    job = store.get_job(session=session, owner=OWNER, job_id=job_id)
+    job = jobs.get_job(session=session, owner=OWNER, job_id=job_id)
     assert (job.state, job.attempts, job.worker_id) == ("queued", 0, None)

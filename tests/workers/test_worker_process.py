@@ -18,12 +18,12 @@ from pathlib import Path
 import pytest
 from sqlalchemy import func, select
 
-from tests.workers.conftest import REPO
-from workers import store
+from store import cases, jobs, result_reads
+from store.db import create_db_engine, make_session_factory
+from store.models import JobResultRow
+from store.records import JobRecord
+from tests.store.conftest import REPO
 from workers.child import DEBUG_DELAY_ENV
-from workers.db import create_db_engine, make_session_factory
-from workers.models import JobResultRow
-from workers.records import JobRecord
 
 pytestmark = pytest.mark.e2e
 
@@ -114,8 +114,8 @@ def env(sqlite_url, tmp_path, fpso_case) -> Iterator[tuple[Workers, object, str]
     """Worker launcher, a session, and the id of a queued FPSO job."""
     engine = create_db_engine(sqlite_url)
     session = make_session_factory(engine)()
-    case_id = store.create_case(session=session, owner=OWNER, case=fpso_case).id
-    job_id = store.submit_job(session=session, owner=OWNER, case_id=case_id)[0].id
+    case_id = cases.create_case(session=session, owner=OWNER, case=fpso_case).id
+    job_id = jobs.submit_job(session=session, owner=OWNER, case_id=case_id)[0].id
     workers = Workers(sqlite_url, tmp_path)
     try:
         yield workers, session, job_id
@@ -129,7 +129,7 @@ def env(sqlite_url, tmp_path, fpso_case) -> Iterator[tuple[Workers, object, str]
 
 
 def _job(session, job_id: str) -> JobRecord:  # type: ignore[no-untyped-def]
-    return store.get_job(session=session, owner=OWNER, job_id=job_id)
+    return jobs.get_job(session=session, owner=OWNER, job_id=job_id)
 
 
 def _running_in_child(session, job_id: str, worker) -> list[int]:  # type: ignore[no-untyped-def]
@@ -167,7 +167,7 @@ def test_killed_worker_job_is_reclaimed_and_completes_once(env) -> None:  # type
     )
     session.commit()
     assert n_results == 1
-    result = store.load_result(session=session, job_id=job_id)
+    result = result_reads.load_result(session=session, job_id=job_id)
     assert result.analysis == "static" and result.statistics
 
     second.send_signal(signal.SIGTERM)
@@ -179,7 +179,7 @@ def test_cancel_running_job_stops_it_within_seconds(env) -> None:  # type: ignor
     worker = workers.start(delay_s=60)
     kids = _running_in_child(session, job_id, worker)
     t0 = time.monotonic()
-    job = store.request_cancel(session=session, owner=OWNER, job_id=job_id)
+    job = jobs.request_cancel(session=session, owner=OWNER, job_id=job_id)
     assert job.state == "running" and job.cancel_requested
     job = _wait_for(
         "the job to be cancelled",
@@ -210,9 +210,9 @@ def test_crashed_job_child_fails_the_job_not_the_worker(env, fpso_case) -> None:
     workers, session, job_id = env
     worker = workers.start(delay_s=3)
     (kid,) = _running_in_child(session, job_id, worker)
-    next_job = store.submit_job(
-        session=session, owner=OWNER, case_id=_job(session, job_id).case_id
-    )[0].id
+    next_job = jobs.submit_job(session=session, owner=OWNER, case_id=_job(session, job_id).case_id)[
+        0
+    ].id
     os.kill(kid, signal.SIGSEGV)  # as if the engine had crashed
     job = _wait_for(
         "the crashed job to fail", lambda: (j := _job(session, job_id)).state == "failed" and j, 10

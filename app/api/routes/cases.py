@@ -14,12 +14,12 @@ from app.api.models import CasePublic
 from app.api.openapi_bodies import case_request_body
 from app.problems import ProblemError, problem_responses, validation_problem
 from moorlab.case import Case
-from workers import store
+from store import cases, records
 
 router = APIRouter(prefix="/v1/cases", tags=["cases"])
 
 
-def case_public(rec: store.CaseRecord) -> CasePublic:
+def case_public(rec: records.CaseRecord) -> CasePublic:
     return CasePublic(
         id=rec.id,
         name=rec.name,
@@ -56,7 +56,7 @@ async def create_case(
 ) -> CasePublic:
     data = await read_document(request, max_bytes=settings.max_body_bytes, allow_yaml=True)
     case = validate_case(data)
-    rec = await run_in_threadpool(store.create_case, session=session, owner=owner, case=case)
+    rec = await run_in_threadpool(cases.create_case, session=session, owner=owner, case=case)
     response.headers["Location"] = f"/v1/cases/{rec.id}"
     return case_public(rec)
 
@@ -68,7 +68,7 @@ async def create_case(
     responses=problem_responses(404),
 )
 def read_case(case_id: str, session: SessionDep, owner: CurrentOwner) -> CasePublic:
-    rec = store.get_case(session=session, owner=owner, case_id=case_id)
+    rec = cases.get_case(session=session, owner=owner, case_id=case_id)
     if rec is None:
         raise ProblemError(404, f"no case with id {case_id!r}", kind="case-not-found")
     return case_public(rec)

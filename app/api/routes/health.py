@@ -13,7 +13,7 @@ from app import metrics
 from app.api.deps import SessionDep
 from app.api.models import JOB_STATES
 from app.problems import ProblemError, problem_responses
-from workers import store
+from store import jobs
 
 log = logging.getLogger("moorlab.api")
 router = APIRouter(tags=["health"])
@@ -45,7 +45,7 @@ def readyz(session: SessionDep) -> dict[str, str]:
 )
 def read_metrics(request: Request, session: SessionDep) -> PlainTextResponse:
     try:
-        counts = dict.fromkeys(JOB_STATES, 0) | store.queue_counts(session=session)
+        counts = dict.fromkeys(JOB_STATES, 0) | jobs.queue_counts(session=session)
     except SQLAlchemyError as exc:
         raise ProblemError(503, "the database is not reachable", kind="not-ready") from exc
     body = metrics.render(counts, request.app.state.request_counter.snapshot())

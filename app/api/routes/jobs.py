@@ -15,7 +15,7 @@ from app.api.deps import CurrentOwner, SessionDep, SettingsDep
 from app.api.models import JobCreate, JobErrorPublic, JobList, JobPublic, JobState, duration_seconds
 from app.api.openapi_bodies import job_request_body
 from app.problems import ProblemError, problem_responses, validation_problem
-from workers import store
+from store import cases, jobs, records
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
@@ -34,7 +34,7 @@ def job_links(job_id: str, case_id: str) -> dict[str, str]:
     }
 
 
-def job_public(rec: store.JobRecord) -> JobPublic:
+def job_public(rec: records.JobRecord) -> JobPublic:
     error = None
     if rec.error is not None or rec.state == "failed":
         error = JobErrorPublic(
@@ -59,8 +59,8 @@ def job_public(rec: store.JobRecord) -> JobPublic:
     )
 
 
-def find_job(session: Session, owner: str, job_id: str) -> store.JobRecord:
-    rec = store.get_job(session=session, owner=owner, job_id=job_id)
+def find_job(session: Session, owner: str, job_id: str) -> records.JobRecord:
+    rec = jobs.get_job(session=session, owner=owner, job_id=job_id)
     if rec is None:
         raise ProblemError(404, f"no job with id {job_id!r}", kind="job-not-found")
     return rec
@@ -113,12 +113,12 @@ def _conflict(key: str | None) -> ProblemError:
 
 def _submit(
     session: Session, owner: str, body: JobCreate, key: str | None, max_attempts: int
-) -> tuple[store.JobRecord, bool]:
+) -> tuple[records.JobRecord, bool]:
     if body.case is not None:
-        case_id = store.create_case(session=session, owner=owner, case=body.case).id
+        case_id = cases.create_case(session=session, owner=owner, case=body.case).id
     else:
         assert body.case_id is not None
-        if store.get_case(session=session, owner=owner, case_id=body.case_id) is None:
+        if cases.get_case(session=session, owner=owner, case_id=body.case_id) is None:
             raise ProblemError(
                 422,
                 f"case_id: no case with id {body.case_id!r}",
@@ -127,16 +127,16 @@ def _submit(
             )
         case_id = body.case_id
     try:
-        return store.submit_job(
+        return jobs.submit_job(
             session=session,
             owner=owner,
             case_id=case_id,
             idempotency_key=key,
             max_attempts=max_attempts,
         )
-    except store.IdempotencyConflict as exc:
+    except records.IdempotencyConflict as exc:
         raise _conflict(key) from exc
-    except store.CaseNotFound as exc:
+    except records.CaseNotFound as exc:
         raise ProblemError(
             422,
             f"case_id: no case with id {case_id!r}",
@@ -163,16 +163,16 @@ def list_jobs(
     limit: Annotated[int, Query(ge=1, le=500, description="Page size")] = 50,
     offset: Annotated[int, Query(ge=0, description="Jobs to skip")] = 0,
 ) -> JobList:
-    records, total = store.list_jobs(
+    page, total = jobs.list_jobs(
         session=session, owner=owner, state=state, case_id=case_id, limit=limit, offset=offset
     )
     next_url = None
-    if offset + len(records) < total:
+    if offset + len(page) < total:
         params = {k: v for k, v in (("state", state), ("case_id", case_id)) if v is not None}
         params.update(limit=str(limit), offset=str(offset + limit))
         next_url = f"{request.url.path}?{urlencode(params)}"
     return JobList(
-        items=[job_public(r) for r in records],
+        items=[job_public(r) for r in page],
         total=total,
         limit=limit,
         offset=offset,
@@ -205,5 +205,5 @@ def cancel_job(job_id: str, session: SessionDep, owner: CurrentOwner) -> JobPubl
             kind="job-finished",
             extra={"state": rec.state},
         )
-    updated = store.request_cancel(session=session, owner=owner, job_id=job_id)
+    updated = jobs.request_cancel(session=session, owner=owner, job_id=job_id)
     return job_public(updated or rec)

@@ -28,7 +28,7 @@ from app.api.results_query import (
 from app.api.routes.jobs import job_public
 from app.problems import ProblemError, problem_responses
 from moorlab import export
-from workers import store
+from store import cases, result_reads
 
 router = APIRouter(prefix="/v1/jobs/{job_id}", tags=["results"])
 
@@ -335,8 +335,8 @@ def download(request: Request, job_id: str, session: SessionDep, owner: CurrentO
 
     def build() -> Response:
         meta = result_meta(session, job_id)
-        statistics = store.get_statistics(session=session, job_id=job_id) or []
-        case = store.get_case(session=session, owner=owner, case_id=job.case_id)
+        statistics = result_reads.get_statistics(session=session, job_id=job_id) or []
+        case = cases.get_case(session=session, owner=owner, case_id=job.case_id)
         if case is None:
             raise ProblemError(404, f"the case of job {job_id} is missing", kind="no-result")
         summary = {
@@ -351,7 +351,7 @@ def download(request: Request, job_id: str, session: SessionDep, owner: CurrentO
             case_json=case.case,
             summary=summary,
             read=store_reader(read_only_sessions(request), job_id),
-            attachments=store.get_attachments(session=session, job_id=job_id),
+            attachments=result_reads.get_attachments(session=session, job_id=job_id),
         )
         return StreamingResponse(
             export.iter_zip(entries),

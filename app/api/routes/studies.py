@@ -26,7 +26,7 @@ from app.problems import ProblemError, problem_responses, validation_problem
 from moorlab.case import Case
 from moorlab.case.study import StatisticName
 from moorlab.compare import comparison_csv
-from workers import store, studies
+from store import cases, records, studies
 
 router = APIRouter(prefix="/v1/studies", tags=["studies"])
 
@@ -134,7 +134,7 @@ async def submit_study(
 
 
 def _stored_case(session: Session, owner: str, case_id: str) -> Case:
-    stored = store.get_case(session=session, owner=owner, case_id=case_id)
+    stored = cases.get_case(session=session, owner=owner, case_id=case_id)
     if stored is None:
         raise ProblemError(
             422,
@@ -166,7 +166,7 @@ def _submit(
             idempotency_key=key,
             max_attempts=max_attempts,
         )
-    except store.IdempotencyConflict as exc:
+    except records.IdempotencyConflict as exc:
         raise ProblemError(
             409,
             f"the Idempotency-Key {key!r} was already used for a study of a different case; "
@@ -189,13 +189,13 @@ def list_studies(
     limit: Annotated[int, Query(ge=1, le=500, description="Page size")] = 50,
     offset: Annotated[int, Query(ge=0, description="Studies to skip")] = 0,
 ) -> StudyList:
-    records, total = studies.list_studies(session=session, owner=owner, limit=limit, offset=offset)
+    page, total = studies.list_studies(session=session, owner=owner, limit=limit, offset=offset)
     next_url = None
-    if offset + len(records) < total:
+    if offset + len(page) < total:
         params = urlencode({"limit": str(limit), "offset": str(offset + limit)})
         next_url = f"{request.url.path}?{params}"
     return StudyList(
-        items=[study_public(r) for r in records],
+        items=[study_public(r) for r in page],
         total=total,
         limit=limit,
         offset=offset,

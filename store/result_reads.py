@@ -1,4 +1,4 @@
-"""Reading analysis results stored by :mod:`workers.result_store`.
+"""Reading analysis results stored by :mod:`store.result_writes`.
 
 Reads take a session. Seeds are positions ``0 .. n_seeds-1`` of a block; windows
 ``[start, end]`` are inclusive and in abscissa units (s for the ``time`` block). A window decodes
@@ -19,11 +19,11 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
-from workers import chunks
-from workers.db import transactional
-from workers.models import CHUNK_KINDS
-from workers.records import ResultNotFound
-from workers.result_store import (
+from store import chunks
+from store.db import transactional
+from store.models import CHUNK_KINDS
+from store.records import ResultNotFound
+from store.result_writes import (
     ATTACHMENT,
     AXIS,
     CHUNKS,

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any
 
-from workers.models import CaseRow, JobRow
+from store.models import CaseRow, JobRow
 
 
 class StoreError(Exception):

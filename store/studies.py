@@ -22,10 +22,12 @@ from sqlalchemy.orm import Session
 from moorlab.case import Case
 from moorlab.compare import ComparisonRow, comparison_rows
 from moorlab.results import select_channels
-from workers.db import transactional
-from workers.models import CaseRow, JobRow, StudyRow, utcnow
-from workers.records import IdempotencyConflict, JobRecord, StoreError
-from workers.store import cancel_jobs_where, canonical_json, content_hash, get_statistics
+from store.cases import canonical_json, content_hash
+from store.db import transactional
+from store.jobs import cancel_jobs_where
+from store.models import CaseRow, JobRow, StudyRow, utcnow
+from store.records import IdempotencyConflict, JobRecord, StoreError
+from store.result_reads import get_statistics
 
 __all__ = [
     "Comparison",

@@ -2,7 +2,7 @@
 
 ``write_result`` runs on the caller's connection inside the caller's transaction (the queue
 writes a result in the same transaction as the job's final state). The storage layout (row
-kinds, the abscissa and seed-mean markers) is defined here; :mod:`workers.result_reads` reads it.
+kinds, the abscissa and seed-mean markers) is defined here; :mod:`store.result_reads` reads it.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ import numpy as np
 from sqlalchemy import Connection, Table, insert
 
 from moorlab.results import AnalysisResult, SeriesBlock
-from workers import chunks
-from workers.models import JobResultRow, ResultChunkRow, utcnow
+from store import chunks
+from store.models import JobResultRow, ResultChunkRow, utcnow
 
 AXIS = -1
 """``seed`` and ``channel_index`` of the chunks holding a block's abscissa."""

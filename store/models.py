@@ -2,7 +2,7 @@
 
 Every timestamp is timezone-aware UTC (``UTCDateTime``: ``timestamptz`` on PostgreSQL, naive UTC
 text on SQLite, aware ``datetime`` in Python either way). The Alembic migrations in
-``workers/migrations/versions`` must describe exactly these tables; a test compares them.
+``store/migrations/versions`` must describe exactly these tables; a test compares them.
 """
 
 from __future__ import annotations
@@ -129,7 +129,7 @@ class StudyRow(Base):
 
 
 class JobRow(Base):
-    """One run of a case; the queue is this table (see ``workers.queue``)."""
+    """One run of a case; the queue is this table (see ``store.queue``)."""
 
     __tablename__ = "jobs"
 

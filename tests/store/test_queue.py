@@ -9,8 +9,8 @@ import pytest
 from sqlalchemy import func, select
 from sqlalchemy.exc import IntegrityError
 
-from workers import queue, store
-from workers.models import JobResultRow, JobRow, ResultChunkRow, utcnow
+from store import cases, jobs, queue, records
+from store.models import JobResultRow, JobRow, ResultChunkRow, utcnow
 
 OWNER = "alice"
 LEASE_S = 30.0
@@ -18,17 +18,17 @@ LEASE_S = 30.0
 
 @pytest.fixture
 def case_id(db_session, fpso_case) -> str:  # type: ignore[no-untyped-def]
-    return store.create_case(session=db_session, owner=OWNER, case=fpso_case).id
+    return cases.create_case(session=db_session, owner=OWNER, case=fpso_case).id
 
 
 def _submit(session, case_id: str, **kw) -> str:  # type: ignore[no-untyped-def]
-    job, created = store.submit_job(session=session, owner=OWNER, case_id=case_id, **kw)
+    job, created = jobs.submit_job(session=session, owner=OWNER, case_id=case_id, **kw)
     assert created
     return job.id
 
 
 def _job(session, job_id: str):  # type: ignore[no-untyped-def]
-    return store.get_job(session=session, owner=OWNER, job_id=job_id)
+    return jobs.get_job(session=session, owner=OWNER, job_id=job_id)
 
 
 def _count(session, model, job_id: str) -> int:  # type: ignore[no-untyped-def]
@@ -150,40 +150,40 @@ def test_retry_limit_fails_the_job_as_lost(db_engine, db_session, case_id) -> No
 
 
 def test_idempotency_key(db_session, case_id, fpso_case) -> None:
-    a, created_a = store.submit_job(
+    a, created_a = jobs.submit_job(
         session=db_session, owner=OWNER, case_id=case_id, idempotency_key="k1"
     )
-    b, created_b = store.submit_job(
+    b, created_b = jobs.submit_job(
         session=db_session, owner=OWNER, case_id=case_id, idempotency_key="k1"
     )
     assert created_a and not created_b and a.id == b.id
-    other_case = store.create_case(
+    other_case = cases.create_case(
         session=db_session, owner=OWNER, case=fpso_case.model_copy(update={"name": "other"})
     ).id
-    with pytest.raises(store.IdempotencyConflict):
-        store.submit_job(session=db_session, owner=OWNER, case_id=other_case, idempotency_key="k1")
+    with pytest.raises(records.IdempotencyConflict):
+        jobs.submit_job(session=db_session, owner=OWNER, case_id=other_case, idempotency_key="k1")
     # The key is per owner.
-    bob_case = store.create_case(session=db_session, owner="bob", case=fpso_case).id
-    c, created_c = store.submit_job(
+    bob_case = cases.create_case(session=db_session, owner="bob", case=fpso_case).id
+    c, created_c = jobs.submit_job(
         session=db_session, owner="bob", case_id=bob_case, idempotency_key="k1"
     )
     assert created_c and c.id != a.id
-    assert store.list_jobs(session=db_session, owner=OWNER)[1] == 1
+    assert jobs.list_jobs(session=db_session, owner=OWNER)[1] == 1
 
 
 def test_cancel_queued_job_at_once(db_engine, db_session, case_id) -> None:
     job_id = _submit(db_session, case_id)
-    job = store.request_cancel(session=db_session, owner=OWNER, job_id=job_id)
+    job = jobs.request_cancel(session=db_session, owner=OWNER, job_id=job_id)
     assert (job.state, job.error_kind) == ("cancelled", "cancelled")
     assert job.finished_at is not None
     assert queue.claim_next(engine=db_engine, worker_id="w", lease_seconds=LEASE_S) is None
-    assert store.request_cancel(session=db_session, owner="bob", job_id=job_id) is None
+    assert jobs.request_cancel(session=db_session, owner="bob", job_id=job_id) is None
 
 
 def test_cancel_running_job_reaches_the_worker(db_engine, db_session, case_id) -> None:
     job_id = _submit(db_session, case_id)
     c = queue.claim_next(engine=db_engine, worker_id="w", lease_seconds=LEASE_S)
-    job = store.request_cancel(session=db_session, owner=OWNER, job_id=job_id)
+    job = jobs.request_cancel(session=db_session, owner=OWNER, job_id=job_id)
     assert job.state == "running" and job.cancel_requested
     beat = queue.heartbeat(
         engine=db_engine, job_id=job_id, lease_token=c.lease_token, lease_seconds=LEASE_S
@@ -199,14 +199,14 @@ def test_cancel_running_job_reaches_the_worker(db_engine, db_session, case_id) -
     job = _job(db_session, job_id)
     assert (job.state, job.error_kind) == ("cancelled", "cancelled")
     # Cancelling a finished job changes nothing.
-    assert store.request_cancel(session=db_session, owner=OWNER, job_id=job_id) == job
+    assert jobs.request_cancel(session=db_session, owner=OWNER, job_id=job_id) == job
 
 
 def test_cancel_requested_job_of_a_dead_worker_is_not_rerun(db_engine, db_session, case_id):
     job_id = _submit(db_session, case_id)
     t0 = utcnow()
     queue.claim_next(engine=db_engine, worker_id="dead", lease_seconds=LEASE_S, now=t0)
-    store.request_cancel(session=db_session, owner=OWNER, job_id=job_id)
+    jobs.request_cancel(session=db_session, owner=OWNER, job_id=job_id)
     assert (
         queue.claim_next(
             engine=db_engine,
@@ -259,7 +259,7 @@ def test_fail_records_kind_and_message(db_engine, db_session, case_id) -> None:
     )
     job = _job(db_session, job_id)
     assert (job.state, job.error_kind, job.error) == ("failed", "input", "line 3: length too short")
-    assert store.queue_counts(session=db_session) == {
+    assert jobs.queue_counts(session=db_session) == {
         "queued": 0,
         "running": 0,
         "succeeded": 0,

@@ -6,7 +6,7 @@ never rebuilds ``jobs``. That key has no ON DELETE action, on every backend: SQL
 report the action of an inline key, so the models-versus-schema check could not confirm one.
 
 Dropping that column needs a rebuild (SQLite refuses to drop a column used by a foreign key),
-and with foreign keys enforced (``workers.db`` turns them on; the pragma cannot change inside the
+and with foreign keys enforced (``store.db`` turns them on; the pragma cannot change inside the
 migration's transaction) dropping the old ``jobs`` deletes its rows first, cascading to
 ``job_results`` and ``result_chunks``: the SQLite downgrade keeps copies of those two tables and
 puts them back after the rebuild.

@@ -17,9 +17,9 @@ from sqlalchemy import delete, update
 from moorlab.analysis.post import time_spectra, time_statistics
 from moorlab.case import Case
 from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
-from workers import chunks, queue, result_reads, result_store, store
-from workers.db import make_session_factory
-from workers.models import ResultChunkRow
+from store import cases, chunks, jobs, queue, result_reads, result_writes
+from store.db import make_session_factory
+from store.models import ResultChunkRow
 
 OWNER = "public"
 CHANNELS = [
@@ -65,8 +65,8 @@ def make_time_result(
 
 def store_result(engine, session, case: Case, result: AnalysisResult) -> str:  # type: ignore[no-untyped-def]
     """A succeeded job holding ``result``, stored through the queue; returns its id."""
-    rec = store.create_case(session=session, owner=OWNER, case=case)
-    job, _ = store.submit_job(session=session, owner=OWNER, case_id=rec.id)
+    rec = cases.create_case(session=session, owner=OWNER, case=case)
+    job, _ = jobs.submit_job(session=session, owner=OWNER, case_id=rec.id)
     claim = queue.claim_next(engine=engine, worker_id="w", lease_seconds=30)
     assert claim is not None and claim.id == job.id
     assert queue.complete(
@@ -106,7 +106,7 @@ def test_windows_and_strides_are_numpy_slices(
 ) -> None:
     block = time_result.block("time")
     t = block.axis_values
-    axis, values = store.read_series(
+    axis, values = result_reads.read_series(
         session=db_session,
         job_id=job,
         block="time",
@@ -128,7 +128,7 @@ def test_windows_and_strides_are_numpy_slices(
 
 def test_points_caps_the_number_of_samples(db_session, job, time_result) -> None:
     t = time_result.block("time").axis_values
-    axis, values = store.read_series(
+    axis, values = result_reads.read_series(
         session=db_session, job_id=job, block="time", channels=["vessel.x"], points=1000, seed=1
     )
     step = int(np.ceil(t.size / 1000))
@@ -212,7 +212,7 @@ def test_envelope_of_a_window_reads_only_its_end_chunks(db_session, job, time_re
 def test_iter_series_pieces_are_the_window(db_engine, db_session, job, time_result) -> None:
     factory = make_session_factory(db_engine, read_only=True)
     names = ["line.2.tension", "point.bow.x"]
-    want_x, want = store.read_series(
+    want_x, want = result_reads.read_series(
         session=db_session,
         job_id=job,
         block="time",
@@ -244,7 +244,7 @@ def test_iter_series_pieces_are_the_window(db_engine, db_session, job, time_resu
 
 def test_spectra_mean_over_seeds(db_session, job, time_result) -> None:
     spec = time_result.spectra[0]
-    f, mean = store.read_spectra(
+    f, mean = result_reads.read_spectra(
         session=db_session,
         job_id=job,
         block=spec.name,
@@ -257,11 +257,11 @@ def test_spectra_mean_over_seeds(db_session, job, time_result) -> None:
     # A result stored without the mean rows gets it from the seeds.
     db_session.execute(
         delete(ResultChunkRow).where(
-            ResultChunkRow.job_id == job, ResultChunkRow.seed == result_store.SEED_MEAN
+            ResultChunkRow.job_id == job, ResultChunkRow.seed == result_writes.SEED_MEAN
         )
     )
     db_session.commit()
-    _, again = store.read_spectra(
+    _, again = result_reads.read_spectra(
         session=db_session,
         job_id=job,
         block=spec.name,
@@ -273,20 +273,20 @@ def test_spectra_mean_over_seeds(db_session, job, time_result) -> None:
 
 def test_statistics_are_stored_once_and_read_without_chunks(db_session, job, time_result) -> None:
     _corrupt(db_session, job)  # every chunk: statistics and meta must not need any
-    rows = store.get_statistics(session=db_session, job_id=job)
-    assert rows == json.loads(json.dumps(result_store.to_json_value(time_result.statistics)))
+    rows = result_reads.get_statistics(session=db_session, job_id=job)
+    assert rows == json.loads(json.dumps(result_writes.to_json_value(time_result.statistics)))
     per_seed = [r for r in rows if r["seed"] != "all"]
     aggregated = [r for r in rows if r["seed"] == "all"]
     assert len(per_seed) == 3 * len(CHANNELS) and len(aggregated) == len(CHANNELS)
     assert all(r["mpm_method"] == "gumbel_mle" for r in aggregated)
-    meta = store.get_result_meta(session=db_session, job_id=job)
+    meta = result_reads.get_result_meta(session=db_session, job_id=job)
     assert meta["summary"]["spectra"]["spectra.time"]["method"] == "welch"
 
 
 def test_statistics_of_one_seed_or_aggregated_come_from_their_own_part(
     db_session, job, time_result
 ) -> None:
-    every = store.get_statistics(session=db_session, job_id=job)
+    every = result_reads.get_statistics(session=db_session, job_id=job)
     parts = {
         seed: result_reads.get_statistics(session=db_session, job_id=job, seed=seed)
         for seed in ("all", 0, 2)
@@ -298,7 +298,7 @@ def test_statistics_of_one_seed_or_aggregated_come_from_their_own_part(
     # a result stored without the parts: the same rows, filtered from the whole table
     db_session.execute(
         delete(ResultChunkRow).where(
-            ResultChunkRow.job_id == job, ResultChunkRow.kind == result_store.STATISTICS
+            ResultChunkRow.job_id == job, ResultChunkRow.kind == result_writes.STATISTICS
         )
     )
     db_session.commit()
@@ -307,7 +307,7 @@ def test_statistics_of_one_seed_or_aggregated_come_from_their_own_part(
 
 
 def test_load_result_ignores_envelopes_and_means(db_session, job, time_result) -> None:
-    back = store.load_result(session=db_session, job_id=job)
+    back = result_reads.load_result(session=db_session, job_id=job)
     assert back.meta() == time_result.meta()
     for got, want in zip(
         back.series + back.spectra, time_result.series + time_result.spectra, strict=True

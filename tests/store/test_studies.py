@@ -11,9 +11,9 @@ from sqlalchemy import func, select, text
 from moorlab.case import Case
 from moorlab.compare import comparison_csv, percent_difference
 from moorlab.settings import Settings
-from workers import queue, store, studies
-from workers.db import alembic_config, create_db_engine, make_session_factory, migrate
-from workers.models import CaseRow, JobRow, StudyRow
+from store import cases, jobs, queue, records, result_reads, studies
+from store.db import alembic_config, create_db_engine, make_session_factory, migrate
+from store.models import CaseRow, JobRow, StudyRow
 from workers.runner import run_worker
 
 OWNER = "alice"
@@ -81,15 +81,15 @@ def test_submit_stores_everything_in_one_go(db_session, fpso_case) -> None:  # t
     for v, fx in zip(study.variants, (1.0e6, 3.0e6, 2.0e6), strict=True):
         job = db_session.get(JobRow, v.job.id)
         assert (job.study_id, job.variant, job.analysis) == (study.id, v.name, "static")
-        stored = store.get_case(session=db_session, owner=OWNER, case_id=job.case_id)
+        stored = cases.get_case(session=db_session, owner=OWNER, case_id=job.case_id)
         assert stored.case["study"] is None
         assert stored.case["analysis"]["steady_load"]["fx_n"] == fx
     assert study.variants[1].overrides == {"analysis.steady_load.fx_n": 3.0e6}
     assert study.variants[0].overrides == {} and study.variants[0].is_base
-    base = store.get_case(session=db_session, owner=OWNER, case_id=study.base_case_id)
+    base = cases.get_case(session=db_session, owner=OWNER, case_id=study.base_case_id)
     assert base.case["study"]["base_name"] == "one_mn"
     # an ordinary job of the same case as the base variant shares its stored case
-    plain = store.create_case(session=db_session, owner=OWNER, case=case.without_study())
+    plain = cases.create_case(session=db_session, owner=OWNER, case=case.without_study())
     assert plain.id == study.variants[0].job.case_id
 
 
@@ -118,7 +118,7 @@ def test_idempotency(db_session, fpso_case) -> None:  # type: ignore[no-untyped-
         session=db_session, owner=OWNER, case=case, idempotency_key="k"
     )
     assert created and not replayed and again == first
-    with pytest.raises(store.IdempotencyConflict):
+    with pytest.raises(records.IdempotencyConflict):
         studies.submit_study(
             session=db_session, owner=OWNER, case=study_case(fpso_case, 9.0e6), idempotency_key="k"
         )
@@ -186,7 +186,7 @@ def test_comparison_from_real_jobs(database_url, db_session, fpso_case) -> None:
     rows = {
         v.name: {
             r["channel"]: r
-            for r in store.get_statistics(session=db_session, job_id=v.job.id, seed="all")
+            for r in result_reads.get_statistics(session=db_session, job_id=v.job.id, seed="all")
         }
         for v in study.variants
     }
@@ -210,8 +210,8 @@ def test_downgrade_of_0002_on_sqlite_keeps_job_results(tmp_path, fpso_case, resu
     engine = create_db_engine(f"sqlite:///{tmp_path / 'd.db'}")
     migrate(engine)
     session = make_session_factory(engine)()
-    case = store.create_case(session=session, owner=OWNER, case=fpso_case)
-    job, _ = store.submit_job(session=session, owner=OWNER, case_id=case.id)
+    case = cases.create_case(session=session, owner=OWNER, case=fpso_case)
+    job, _ = jobs.submit_job(session=session, owner=OWNER, case_id=case.id)
     claimed = queue.claim_next(engine=engine, worker_id="w", lease_seconds=30)
     assert queue.complete(
         engine=engine, job_id=job.id, lease_token=claimed.lease_token, result=result

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from workers import chunks
+from store import chunks
 
 
 def test_float32_only_when_lossless() -> None:

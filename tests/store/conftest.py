@@ -1,4 +1,5 @@
-"""Fixtures of the workers tests: the example case and a synthetic multi-chunk result."""
+"""Fixtures of the store tests: a synthetic multi-chunk result (the example case fixture,
+``fpso_case``, is in ``tests/conftest.py``)."""
 
 from __future__ import annotations
 
@@ -7,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from moorlab.case import Case, load_case
 from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
 
 REPO = Path(__file__).resolve().parents[2]
@@ -16,12 +16,6 @@ FPSO_CASE = REPO / "examples" / "fpso_dicas_static.yaml"
 N_SAMPLES = 10_000  # three chunks of 4096, 4096 and 1808 samples
 N_SEEDS = 3
 DT_S = 0.1
-
-
-@pytest.fixture(scope="session")
-def fpso_case() -> Case:
-    """The FPSO DICAS static example case."""
-    return load_case(FPSO_CASE)
 
 
 def make_result() -> AnalysisResult:

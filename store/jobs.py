@@ -1,108 +1,28 @@
-"""Store service functions for cases and jobs (the API's side of the queue).
+"""Store service functions for jobs (the API's side of the queue): submit, read, list, cancel.
 
-Keyword-only arguments; every function is one transaction (``db.transactional``: writes commit,
-reads end their transaction too); records are plain frozen dataclasses. Result reads live in
-``workers.result_store`` and are re-exported here.
+Keyword-only arguments; every function is one transaction (``store.db.transactional``: writes
+commit, reads end their transaction too); records are plain frozen dataclasses
+(:mod:`store.records`). Result reads live in :mod:`store.result_reads`.
 """
 
 from __future__ import annotations
-
-import hashlib
-import json
-from typing import Any
 
 from sqlalchemy import ColumnElement, func, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
-from moorlab.case import Case
-from workers.db import transactional
-from workers.models import JOB_STATES, CaseRow, JobRow, utcnow
-from workers.records import (
-    CaseNotFound,
-    CaseRecord,
-    IdempotencyConflict,
-    JobRecord,
-    ResultNotFound,
-    StoreError,
-)
-from workers.result_reads import (
-    Envelope,
-    get_attachments,
-    get_result_meta,
-    get_statistics,
-    iter_series,
-    load_result,
-    read_envelope,
-    read_series,
-    read_spectra,
-)
+from store.db import transactional
+from store.models import JOB_STATES, CaseRow, JobRow, utcnow
+from store.records import CaseNotFound, IdempotencyConflict, JobRecord
 
 __all__ = [
-    "CaseNotFound",
-    "CaseRecord",
-    "IdempotencyConflict",
-    "JobRecord",
-    "ResultNotFound",
-    "StoreError",
-    "canonical_json",
-    "content_hash",
-    "create_case",
-    "get_case",
+    "cancel_jobs_where",
     "get_job",
-    "get_result_meta",
-    "Envelope",
-    "get_attachments",
-    "get_statistics",
-    "iter_series",
-    "read_envelope",
     "list_jobs",
-    "load_result",
     "queue_counts",
-    "read_series",
-    "read_spectra",
     "request_cancel",
     "submit_job",
 ]
-
-
-def canonical_json(data: Any) -> str:
-    """Canonical JSON text: sorted keys, no insignificant whitespace, UTF-8."""
-    return json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
-
-
-def content_hash(case_json: dict[str, Any]) -> str:
-    """sha256 (hex) of the canonical JSON of a case."""
-    return hashlib.sha256(canonical_json(case_json).encode("utf-8")).hexdigest()
-
-
-@transactional
-def create_case(*, session: Session, owner: str, case: Case) -> CaseRecord:
-    """Store a validated case as its canonical JSON with its content hash.
-
-    A case whose content the owner has stored before returns that record: one case, one id, so
-    a retried inline job submission with an Idempotency-Key finds its earlier job.
-    """
-    data = json.loads(canonical_json(case.model_dump(mode="json")))
-    digest = content_hash(data)
-    existing = session.scalars(
-        select(CaseRow)
-        .where(CaseRow.owner == owner, CaseRow.content_hash == digest)
-        .order_by(CaseRow.created_at)
-    ).first()
-    if existing is not None:
-        return CaseRecord.from_row(existing)
-    row = CaseRow(owner=owner, name=case.name, content_hash=digest, case_json=data)
-    session.add(row)
-    session.flush()
-    return CaseRecord.from_row(row)
-
-
-@transactional
-def get_case(*, session: Session, owner: str, case_id: str) -> CaseRecord | None:
-    """The owner's case, or None (another owner's case is None too)."""
-    row = session.get(CaseRow, case_id)
-    return CaseRecord.from_row(row) if row is not None and row.owner == owner else None
 
 
 def _job_by_key(session: Session, owner: str, key: str) -> JobRow | None:

@@ -10,8 +10,8 @@ from alembic.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import inspect
 
-from workers.db import alembic_config, create_db_engine, migrate
-from workers.models import Base
+from store.db import alembic_config, create_db_engine, migrate
+from store.models import Base
 
 
 def test_migrated_schema_matches_the_models(db_engine) -> None:

@@ -1,8 +1,8 @@
 """Alembic environment for the moorlab store.
 
-``workers.db.migrate`` passes an open connection in ``config.attributes["connection"]``; the
+``store.db.migrate`` passes an open connection in ``config.attributes["connection"]``; the
 command-line ``alembic`` (with ``-x url=...`` or ``MOORLAB_DATABASE_URL``) is supported for
-writing new revisions: ``alembic -c workers/migrations/alembic.ini revision --autogenerate``.
+writing new revisions: ``alembic -c store/migrations/alembic.ini revision --autogenerate``.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import os
 
 from alembic import context
 
-from workers.models import Base
+from store.models import Base
 
 config = context.config
 target_metadata = Base.metadata
@@ -35,7 +35,7 @@ def run_migrations_online() -> None:
             context.run_migrations()
         return
 
-    from workers.db import create_db_engine
+    from store.db import create_db_engine
 
     url = (
         context.get_x_argument(as_dictionary=True).get("url")

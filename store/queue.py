@@ -3,7 +3,7 @@
 A claim is one ``UPDATE ... RETURNING`` whose subquery picks the oldest claimable job: a queued
 one, or a running one whose lease expired (its worker died) and that has attempts left. On
 PostgreSQL the subquery locks with ``FOR UPDATE SKIP LOCKED`` so concurrent claimers skip each
-other's rows; on SQLite the transaction starts with ``BEGIN IMMEDIATE`` (see ``workers.db``), so
+other's rows; on SQLite the transaction starts with ``BEGIN IMMEDIATE`` (see ``store.db``), so
 claims are serialised by the write lock. Each claim increments ``attempts`` and draws a fresh
 random ``lease_token``; every later write by the worker is fenced by
 ``id = :id AND lease_token = :token AND state = 'running'``, so a worker that lost its lease
@@ -20,8 +20,8 @@ from typing import Any
 from sqlalchemy import Connection, Engine, Table, and_, or_, select, update
 
 from moorlab.results import AnalysisResult
-from workers.models import CaseRow, JobRow, utcnow
-from workers.result_store import write_result
+from store.models import CaseRow, JobRow, utcnow
+from store.result_writes import write_result
 
 LOST_MESSAGE = (
     "the job stopped without finishing on every attempt (its worker process died or lost "
