@@ -25,8 +25,10 @@ from store import db
 log = logging.getLogger("moorlab.api")
 
 DESCRIPTION = """\
-moorlab runs mooring analyses (static equilibrium, restoring curves, later time-domain
-simulations) as queued jobs. Submit a case, follow the job, read its results.
+moorlab runs mooring analyses of moored floating vessels (static equilibrium, restoring curves,
+free decay, time-domain simulations over many seeds, hydrodynamic databases computed with
+Capytaine, and studies of variants) as queued jobs. Submit a case, follow the job, read its
+results.
 
 SI units throughout; angles are in degrees at the API edge. Errors are RFC 9457 problem details
 (`application/problem+json`).

@@ -494,9 +494,3 @@ def write_result_dir(result: AnalysisResult, case: Any, out_dir: str | Path) -> 
                 f.write(text if isinstance(text, bytes) else text.encode("utf-8"))
         written.append(path)
     return written
-
-
-def iter_lines(chunks: Iterable[str]) -> Iterator[str]:
-    """Split streamed CSV chunks into lines (for tests and readers)."""
-    for chunk in chunks:
-        yield from chunk.splitlines()

@@ -110,9 +110,3 @@ def select_channels(names: list[str], patterns: list[str] | None) -> list[str]:
     if not patterns:
         return list(names)
     return [n for n in names if any(fnmatch.fnmatchcase(n, p) for p in patterns)]
-
-
-def basic_statistics(values: np.ndarray) -> dict[str, np.ndarray]:
-    """Mean, standard deviation, minimum and maximum along the last axis."""
-    v = np.asarray(values, dtype=float)
-    return {"mean": v.mean(-1), "std": v.std(-1), "min": v.min(-1), "max": v.max(-1)}

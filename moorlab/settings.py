@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
@@ -25,6 +27,27 @@ class Settings(BaseSettings):
     job_memory_limit_mb: int = Field(8192, ge=256, description="Per-job address-space limit, MB")
     max_body_bytes: int = Field(2_000_000, ge=10_000, description="Largest request body, bytes")
     default_owner: str = Field("public", description="Owner of cases and jobs until API tokens")
+    hydro_cache_dir: Path | None = Field(
+        None,
+        description="Where Capytaine's Green-function tabulation is kept for hydro jobs "
+        "(default: ~/.cache/moorlab/capytaine)",
+    )
+    test_hooks: bool = Field(
+        False,
+        description="TEST ONLY: honour the test hooks below (never set in production)",
+    )
+    debug_job_delay_s: float = Field(
+        0.0,
+        ge=0,
+        le=3600,
+        description="TEST ONLY, with test_hooks: each job child first sleeps this long (s), "
+        "reporting progress and honouring cancellation, so crash and cancellation tests have a "
+        "job that runs long enough to be killed mid-run",
+    )
+
+    def job_delay_s(self) -> float:
+        """The test-only job delay: 0 unless ``test_hooks`` is set."""
+        return self.debug_job_delay_s if self.test_hooks else 0.0
 
 
 def get_settings() -> Settings:

@@ -11,8 +11,9 @@ from sqlalchemy import ColumnElement, func, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
+from moorlab.states import JOB_STATES
 from store.db import transactional
-from store.models import JOB_STATES, CaseRow, JobRow, utcnow
+from store.models import CaseRow, JobRow, utcnow
 from store.records import CaseNotFound, IdempotencyConflict, JobRecord
 
 __all__ = [
@@ -168,7 +169,7 @@ def request_cancel(*, session: Session, owner: str, job_id: str) -> JobRecord | 
 @transactional
 def queue_counts(*, session: Session) -> dict[str, int]:
     """Number of jobs in each state (every state present, zero included)."""
-    counts = dict.fromkeys(JOB_STATES, 0)
+    counts: dict[str, int] = dict.fromkeys(JOB_STATES, 0)
     for state, n in session.execute(select(JobRow.state, func.count()).group_by(JobRow.state)):
         counts[state] = int(n)
     return counts

@@ -30,9 +30,6 @@ from sqlalchemy import (
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 from sqlalchemy.types import TypeDecorator
 
-JOB_STATES: tuple[str, ...] = ("queued", "running", "succeeded", "failed", "cancelled")
-FINISHED_STATES: frozenset[str] = frozenset({"succeeded", "failed", "cancelled"})
-ERROR_KINDS: tuple[str, ...] = ("input", "internal", "lost", "timeout", "cancelled")
 """``input``: the user can fix the case; ``internal``: a bug; ``lost``: the retries ran out after
 worker deaths; ``timeout``: the per-job time limit; ``cancelled``: stopped on request."""
 

@@ -20,6 +20,7 @@ from typing import Any
 from sqlalchemy import Connection, Engine, Table, and_, or_, select, update
 
 from moorlab.results import AnalysisResult
+from moorlab.states import ErrorKind
 from store.models import CaseRow, JobRow, utcnow
 from store.result_writes import write_result
 
@@ -60,17 +61,6 @@ def _fence(job_id: str, lease_token: str) -> Any:
     return and_(
         _JOBS.c.id == job_id, _JOBS.c.lease_token == lease_token, _JOBS.c.state == "running"
     )
-
-
-def reclaim_expired(*, engine: Engine, now: datetime | None = None) -> int:
-    """Finish running jobs whose lease expired and that may not run again; returns how many.
-
-    A job with no attempts left becomes ``failed`` with ``error_kind='lost'``; one whose
-    cancellation was requested becomes ``cancelled``. Expired jobs with attempts left are
-    simply claimable again (see :func:`claim_next`, which also runs this first).
-    """
-    with engine.begin() as conn:
-        return _reclaim(conn, now or utcnow())
 
 
 def _reclaim(conn: Connection, now: datetime) -> int:
@@ -224,7 +214,9 @@ def complete(*, engine: Engine, job_id: str, lease_token: str, result: AnalysisR
     return True
 
 
-def fail(*, engine: Engine, job_id: str, lease_token: str, error: str, error_kind: str) -> bool:
+def fail(
+    *, engine: Engine, job_id: str, lease_token: str, error: str, error_kind: ErrorKind
+) -> bool:
     """Finish the job as ``failed`` (or ``cancelled`` when ``error_kind='cancelled'``).
 
     ``error`` is the message shown to the user. Returns False when the lease is not held.

@@ -8,7 +8,8 @@ sends tuples:
 
 - ``("progress", fraction, message)`` at most a few times a second,
 - ``("result", AnalysisResult)`` when done,
-- ``("error", error_kind, message)`` for a failure (``input`` or ``internal``),
+- ``("error", error_kind, message)`` for a failure (an ``ErrorKind`` of :mod:`moorlab.states`:
+  ``input``, ``convergence``, ``memory`` or ``internal``),
 - ``("cancelled", message)`` when it stopped on request.
 
 It dies with its parent: ``PR_SET_PDEATHSIG`` (Linux) plus a thread polling ``os.getppid()``,
@@ -16,10 +17,10 @@ so a SIGKILLed worker leaves no orphan computing (or writing) anything. It runs 
 process group, so only its worker decides when it stops. The memory limit is applied after the
 numerical libraries are loaded (see ``PRELOAD_MODULES``), so it bounds the computation.
 
-``MOORLAB_DEBUG_JOB_DELAY_S`` (TEST ONLY): when set, the child first sleeps that many seconds in
-0.1 s steps, reporting progress and honouring cancellation, before running the analysis. It
-exists so the crash and cancellation tests have a job that runs long enough to be killed or
-cancelled mid-run; never set it in production.
+The test-only delay (``Settings.debug_job_delay_s``, honoured only with ``test_hooks``): the
+child first sleeps that many seconds in 0.1 s steps, reporting progress and honouring
+cancellation, before running the analysis, so the crash and cancellation tests have a job that
+runs long enough to be killed or cancelled mid-run.
 """
 
 from __future__ import annotations
@@ -34,7 +35,6 @@ import traceback
 from dataclasses import dataclass
 from typing import Any
 
-DEBUG_DELAY_ENV = "MOORLAB_DEBUG_JOB_DELAY_S"
 PRELOAD_MODULES = (
     "numpy",
     "scipy.linalg",
@@ -60,14 +60,6 @@ class ChildSpec:
     memory_limit_mb: int | None
     debug_delay_s: float
     parent_pid: int
-
-
-def debug_delay_from_env() -> float:
-    """The TEST-ONLY delay from ``MOORLAB_DEBUG_JOB_DELAY_S`` (0 when unset or invalid)."""
-    try:
-        return max(0.0, float(os.environ.get(DEBUG_DELAY_ENV, "0") or 0))
-    except ValueError:
-        return 0.0
 
 
 def _die_with_parent(parent_pid: int) -> None:
@@ -156,7 +148,7 @@ def child_main(spec: ChildSpec, conn: Any) -> None:
             f"the analysis needed more memory than the per-job limit of {limit} MB; "
             "reduce the duration, the number of seeds or the outputs"
         )
-        conn.send(("error", "internal", text))
+        conn.send(("error", "memory", text))
     finally:
         conn.close()
 
@@ -164,7 +156,7 @@ def child_main(spec: ChildSpec, conn: Any) -> None:
 def _run(spec: ChildSpec, conn: Any, should_cancel: CancelFlag) -> tuple[Any, ...]:
     from pydantic import ValidationError
 
-    from engine.errors import EngineError
+    from engine.errors import ConvergenceError, EngineError
     from moorlab.analysis import AnalysisCancelled, run_case
     from moorlab.case import Case
     from moorlab.case.io import format_validation_error
@@ -186,6 +178,8 @@ def _run(spec: ChildSpec, conn: Any, should_cancel: CancelFlag) -> tuple[Any, ..
     except ValidationError as exc:
         problems = "; ".join(f"{p['field']}: {p['reason']}" for p in format_validation_error(exc))
         return ("error", "input", f"the case is not valid: {problems}")
+    except ConvergenceError as exc:
+        return ("error", "convergence", str(exc) or type(exc).__name__)
     except EngineError as exc:
         return ("error", "input", str(exc) or type(exc).__name__)
     except MemoryError:

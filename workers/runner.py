@@ -28,9 +28,10 @@ from typing import Any
 from sqlalchemy import Engine
 
 from moorlab.settings import Settings, get_settings
+from moorlab.states import ERROR_KINDS, ErrorKind
 from store import queue
 from store.db import create_db_engine, migrate
-from workers.child import ChildSpec, child_main, debug_delay_from_env
+from workers.child import ChildSpec, child_main
 
 log = logging.getLogger("workers.runner")
 
@@ -122,7 +123,7 @@ def run_job(
         job_id=job.id,
         case=job.case,
         memory_limit_mb=settings.job_memory_limit_mb,
-        debug_delay_s=debug_delay_from_env(),
+        debug_delay_s=settings.job_delay_s(),
         parent_pid=os.getpid(),
     )
     proc = ctx.Process(
@@ -169,6 +170,14 @@ def _stop_child(proc: Any) -> None:
     if proc.is_alive():
         proc.kill()
     proc.join(5.0)
+
+
+def _error_kind(kind: object) -> ErrorKind:
+    """The child's error kind, checked against the vocabulary (anything else is ``internal``)."""
+    for known in ERROR_KINDS:
+        if kind == known:
+            return known
+    return "internal"
 
 
 class _Supervisor:
@@ -262,7 +271,7 @@ class _Supervisor:
         if tag == "error":
             _, kind, text = message
             log.info("job %s: failed (%s): %s", self.job.id, kind, text)
-            return self._fail(text, kind, "failed")
+            return self._fail(text, _error_kind(kind), "failed")
         log.error("job %s: unexpected message %r from the child", self.job.id, tag)
         return None
 
@@ -299,7 +308,7 @@ class _Supervisor:
             return self._fail(text, "timeout", "timeout")
         return self._fail("cancelled on request", "cancelled", "cancelled")
 
-    def _fail(self, text: str, kind: str, outcome: str) -> str:
+    def _fail(self, text: str, kind: ErrorKind, outcome: str) -> str:
         ok = queue.fail(
             engine=self.engine,
             job_id=self.job.id,

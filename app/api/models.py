@@ -11,10 +11,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from moorlab.case import Case
-
-JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
-JOB_STATES: tuple[str, ...] = ("queued", "running", "succeeded", "failed", "cancelled")
-FINISHED_STATES = frozenset({"succeeded", "failed", "cancelled"})
+from moorlab.states import JobState
 
 
 class CasePublic(BaseModel):

@@ -7,8 +7,9 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from app.api.models import JobPublic, JobState
+from app.api.models import JobPublic
 from moorlab.case import Case
+from moorlab.states import JobState
 
 
 class StudyCreate(BaseModel):

@@ -18,9 +18,9 @@ from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 
 from app.api.deps import CurrentOwner
-from app.api.models import FINISHED_STATES
 from app.api.routes.jobs import job_public
 from app.problems import ProblemError, problem_responses
+from moorlab.states import FINISHED_STATES
 from store import jobs, records
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])

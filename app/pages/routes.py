@@ -17,7 +17,7 @@ from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 
 from app.api.deps import CurrentOwner, SessionDep, SettingsDep
-from app.api.models import FINISHED_STATES, JOB_STATES, JobCreate
+from app.api.models import JobCreate
 from app.api.routes.jobs import _submit, job_public
 from app.pages import view
 from app.pages.plan import plan_geometry
@@ -27,6 +27,7 @@ from app.pages.templating import templates
 from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
 from app.problems import ProblemError
 from moorlab import export
+from moorlab.states import FINISHED_STATES, JOB_STATES
 from store import cases, jobs, result_reads
 
 router = APIRouter(include_in_schema=False)

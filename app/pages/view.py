@@ -8,24 +8,14 @@ from collections.abc import Mapping
 from datetime import UTC, datetime
 from typing import Any
 
+from moorlab.states import ERROR_ADVICE
+
 STATE_TEXT = {
     "queued": "Queued: waiting for a worker",
     "running": "Running",
     "succeeded": "Done",
     "failed": "Failed",
     "cancelled": "Cancelled",
-}
-
-ERROR_ADVICE = {
-    "input": "The case could not be run as given. Correct the case file and submit it again.",
-    "engine": "The analysis did not reach a solution for this case (for example an equilibrium "
-    "that does not converge). Check the loads, line lengths and anchor positions.",
-    "timeout": "The job ran longer than the time limit and was stopped. Shorten the analysis or "
-    "ask for a longer limit.",
-    "memory": "The job needed more memory than a job may use. Make the analysis smaller.",
-    "cancelled": "The job was cancelled before it finished. Submit it again to run it.",
-    "internal": "The job stopped because of a fault in moorlab, not in your case. Submitting it "
-    "again may work; if it fails again, report it with the job id.",
 }
 
 

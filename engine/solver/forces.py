@@ -27,22 +27,13 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from engine.channels import FORCE_NAMES as FORCE_NAMES  # re-exported: the solver's terms
 from engine.loads.coefficients import CoefficientTable
 from engine.loads.drift_damping import DriftCurrentTable
 from engine.solver.problem import FlowLoadModel
 
 FloatArray = NDArray[np.float64]
 TWO_PI = 2.0 * np.pi
-FORCE_NAMES = (
-    "mooring",
-    "current",
-    "wind",
-    "drift",
-    "drift_damping",
-    "line_damping",
-    "linear_damping",
-    "external",
-)
 
 
 def periodic_table(model: FlowLoadModel, n: int = 720) -> FloatArray:

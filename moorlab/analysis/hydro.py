@@ -15,7 +15,6 @@ Capytaine's Green-function tabulation is kept in ``MOORLAB_HYDRO_CACHE_DIR`` (de
 from __future__ import annotations
 
 import math
-import os
 import time
 from pathlib import Path
 from typing import Any
@@ -31,8 +30,8 @@ from moorlab.analysis.common import Report, single_state_statistics
 from moorlab.case import Case
 from moorlab.case.hydro_analysis import BargeHull, HydroAnalysis, ShipHull
 from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
+from moorlab.settings import get_settings
 
-CACHE_ENV = "MOORLAB_HYDRO_CACHE_DIR"
 ATTACHMENT = "hydro_database.npz"
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 _PAIRS = ((0, 0), (1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (0, 4), (1, 3))
@@ -43,9 +42,10 @@ _DAMPING_UNITS = (
 
 
 def cache_dir() -> Path:
-    """Where Capytaine's tabulation is kept: ``$MOORLAB_HYDRO_CACHE_DIR`` or the user cache."""
-    value = os.environ.get(CACHE_ENV, "").strip()
-    return Path(value) if value else Path.home() / ".cache" / "moorlab" / "capytaine"
+    """Where Capytaine's tabulation is kept: the ``hydro_cache_dir`` setting
+    (``$MOORLAB_HYDRO_CACHE_DIR``) or the user cache."""
+    configured = get_settings().hydro_cache_dir
+    return configured if configured else Path.home() / ".cache" / "moorlab" / "capytaine"
 
 
 def build_mesh(case: Case, analysis: HydroAnalysis) -> tuple[HullMesh, int | None]:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import fnmatch
 from typing import TYPE_CHECKING
 
+from engine.channels import time_domain_channel_names as engine_channel_names
 from moorlab.case.analysis import MAX_STORED_VALUES, TimeDomainAnalysis
 from moorlab.hydro_data import database_info
 
@@ -18,40 +19,16 @@ if TYPE_CHECKING:  # pragma: no cover
 Problems = list[tuple[str, str]]
 #: Relative mismatch allowed between a database's site constants and the environment's.
 SITE_RTOL = {"rho": 5e-3, "g": 5e-3, "depth": 1e-2}
-FORCE_TERMS = (
-    "mooring",
-    "current",
-    "wind",
-    "drift",
-    "drift_damping",
-    "line_damping",
-    "linear_damping",
-    "external",
-)
 
 
 def time_domain_channel_names(case: Case) -> list[str]:
-    """Every channel a time-domain run of ``case`` can produce (an upper bound of its outputs).
-
-    Mirrors the names of ``engine.solver.TimeDomainResult``; used for the size limit only.
-    """
-    names = []
-    for q in ("x", "y", "heading"):
-        names += [f"vessel.{q}", f"vessel.{q}.lf", f"vessel.{q}.wf"]
-    names += ["vessel.u", "vessel.v", "vessel.r", "vessel.z.wf", "vessel.roll.wf"]
-    names += ["vessel.pitch.wf"]
-    for p in case.vessel.reported_points:
-        for a in ("x", "y", "z"):
-            names += [f"point.{p.name}.{a}", f"point.{p.name}.{a}.lf", f"point.{p.name}.{a}.wf"]
-        names += [f"point.{p.name}.offset", f"point.{p.name}.offset.lf"]
-    for ln in case.mooring.lines:
-        names += [f"line.{ln.name}.tension", f"line.{ln.name}.tension.lf"]
-        names += [f"line.{ln.name}.tension.wf"]
-    for term in FORCE_TERMS:
-        names += [f"force.{term}.{a}" for a in ("x", "y", "n")]
-    if case.environment.waves is not None:
-        names.append("wave.elevation")
-    return names
+    """Every channel a time-domain run of ``case`` can produce (an upper bound of its outputs),
+    from the engine's registry (:mod:`engine.solver.channels`); used for the size limit."""
+    return engine_channel_names(
+        [p.name for p in case.vessel.reported_points],
+        [ln.name for ln in case.mooring.lines],
+        waves=case.environment.waves is not None,
+    )
 
 
 def environment_models(case: Case) -> Problems:

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import importlib.util
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -33,6 +36,18 @@ def test_check_reports_drift(tmp_path: Path) -> None:
     assert tool.main(["--check"]) == 0
 
 
-def test_generation_is_stable() -> None:
-    tool = load_tool()
-    assert tool.generated() == tool.generated()
+def test_a_fresh_process_generates_the_checked_in_spec() -> None:
+    """The spec must not depend on the process that generates it (import order, settings from
+    the environment, state left by other tests): a new interpreter, with settings in the
+    environment that differ from the defaults, regenerates exactly the checked-in files."""
+    env = {**os.environ, "MOORLAB_DATABASE_URL": "sqlite:////nonexistent/x.db"}
+    env["MOORLAB_MAX_BODY_BYTES"] = "123456"
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "export_openapi.py"), "--check"],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=ROOT / "openapi",
+        timeout=120,
+    )
+    assert out.returncode == 0, out.stdout + out.stderr

@@ -19,7 +19,7 @@ from fastapi.testclient import TestClient
 
 from tests.app.conftest import fpso_case
 from tests.app.test_cases import assert_problem
-from workers.child import DEBUG_DELAY_ENV
+from tests.hooks import slow_job_env
 
 
 def wait_for(pred: Callable[[], Any], timeout_s: float, what: str) -> Any:
@@ -37,7 +37,7 @@ def slow_worker(db_url: str, tmp_path: Path) -> Iterator[None]:
     log = open(tmp_path / "worker.log", "wb")  # noqa: SIM115 - closed below
     proc = subprocess.Popen(
         [sys.executable, "-m", "moorlab.cli", "worker", "--database", db_url],
-        env={**os.environ, DEBUG_DELAY_ENV: "20"},
+        env={**os.environ, **slow_job_env(20)},
         stdout=log,
         stderr=subprocess.STDOUT,
     )

@@ -28,13 +28,13 @@ import pytest
 import yaml
 
 from tests.e2e.service import serving
+from tests.hooks import slow_job_env
 from tests.pages.pages_data import (
     RESTORING_EXAMPLE,
     small_restoring_case,
     store_synthetic_job,
     synthetic_time_result,
 )
-from workers.child import DEBUG_DELAY_ENV
 
 pytestmark = pytest.mark.e2e
 
@@ -80,7 +80,7 @@ def slow_service(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     """A service of its own whose jobs first wait ``SLOW_JOB_S`` (the worker's TEST-ONLY
     ``MOORLAB_DEBUG_JOB_DELAY_S``), so that a job is still running when the test cancels it."""
     tmp = tmp_path_factory.mktemp("browser-slow")
-    slow = {DEBUG_DELAY_ENV: str(SLOW_JOB_S)}
+    slow = slow_job_env(SLOW_JOB_S)
     with serving(tmp, f"sqlite:///{tmp / 'db.sqlite'}", env=slow) as (base, _proc):
         yield base
 

@@ -65,7 +65,7 @@ def barge_data() -> dict[str, Any]:
 def hydro_cache(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     path = tmp_path_factory.mktemp("capytaine_cache")
     mp = pytest.MonkeyPatch()
-    mp.setenv(hydro.CACHE_ENV, str(path))
+    mp.setenv("MOORLAB_HYDRO_CACHE_DIR", str(path))
     yield path
     mp.undo()
 
@@ -262,9 +262,9 @@ def test_mesh_hull_from_inline_gdf(hydro_cache: Path) -> None:
 
 
 def test_cache_dir_setting(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
-    monkeypatch.setenv(hydro.CACHE_ENV, str(tmp_path))
+    monkeypatch.setenv("MOORLAB_HYDRO_CACHE_DIR", str(tmp_path))
     assert hydro.cache_dir() == tmp_path
-    monkeypatch.delenv(hydro.CACHE_ENV)
+    monkeypatch.delenv("MOORLAB_HYDRO_CACHE_DIR")
     assert hydro.cache_dir() == Path.home() / ".cache" / "moorlab" / "capytaine"
 
 

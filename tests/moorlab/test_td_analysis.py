@@ -165,3 +165,17 @@ def test_wave_elevation_channel_has_the_sea_state_variance() -> None:
     # long records in validation/closed_forms.yaml).
     assert eta.std() == pytest.approx(hs / 4.0, rel=0.3)
     assert abs(eta.mean()) < 0.2
+
+
+def test_size_limit_channel_estimate_covers_every_channel_a_run_produces() -> None:
+    """The size limit counts channels from the engine's registry (engine.channels); every
+    channel of a run with all outputs (wind, current, waves, line damping on) must be in it."""
+    from moorlab.case.checks import time_domain_channel_names
+
+    data = short_case(seeds=[1]).model_dump()
+    data["outputs"]["channels"] = ["*"]
+    case = Case.model_validate(data)
+    produced = {c.name for c in run_case(case).block("time").channels}
+    estimate = set(time_domain_channel_names(case))
+    assert produced <= estimate, sorted(produced - estimate)
+    assert len(produced) >= 0.8 * len(estimate)  # the estimate is a bound, not a guess

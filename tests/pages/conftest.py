@@ -49,7 +49,7 @@ def site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
             job_id=failed.id,
             lease_token=claimed.lease_token,
             error="line 3: the equilibrium did not converge after 50 iterations",
-            error_kind="engine",
+            error_kind="convergence",
         )
         queued, _ = jobs.submit_job(session=session, owner=OWNER, case_id=case.id)
         session.close()

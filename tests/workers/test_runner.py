@@ -12,7 +12,7 @@ from moorlab.settings import Settings
 from store import cases, jobs, result_reads
 from store.db import create_db_engine, make_session_factory
 from store.models import CaseRow
-from workers.child import DEBUG_DELAY_ENV
+from tests.hooks import slow_job_env
 from workers.runner import run_worker
 
 OWNER = "alice"
@@ -79,7 +79,8 @@ def test_invalid_case_fails_as_input_error_with_field_and_reason(
 
 
 def test_time_limit_stops_the_job(sqlite_url, session, fpso_case, monkeypatch) -> None:
-    monkeypatch.setenv(DEBUG_DELAY_ENV, "60")
+    for key, value in slow_job_env(60).items():
+        monkeypatch.setenv(key, value)
     job_id = _submit(session, fpso_case, time_limit_s=1.5)
     t0 = time.monotonic()
     run_worker(sqlite_url, worker_id="t3", once=True, settings=_settings())
@@ -90,7 +91,8 @@ def test_time_limit_stops_the_job(sqlite_url, session, fpso_case, monkeypatch) -
 
 
 def test_stop_event_releases_the_running_job(sqlite_url, session, fpso_case, monkeypatch) -> None:
-    monkeypatch.setenv(DEBUG_DELAY_ENV, "60")
+    for key, value in slow_job_env(60).items():
+        monkeypatch.setenv(key, value)
     job_id = _submit(session, fpso_case)
     stop = threading.Event()
     worker = threading.Thread(

@@ -22,8 +22,8 @@ from store import cases, jobs, result_reads
 from store.db import create_db_engine, make_session_factory
 from store.models import JobResultRow
 from store.records import JobRecord
+from tests.hooks import slow_job_env
 from tests.store.conftest import REPO
-from workers.child import DEBUG_DELAY_ENV
 
 pytestmark = pytest.mark.e2e
 
@@ -82,7 +82,7 @@ class Workers:
         self.procs: list[subprocess.Popen[bytes]] = []
 
     def start(self, *, delay_s: float) -> subprocess.Popen[bytes]:
-        env = os.environ | {DEBUG_DELAY_ENV: str(delay_s), "MOORLAB_LEASE_SECONDS": "2"}
+        env = os.environ | slow_job_env(delay_s) | {"MOORLAB_LEASE_SECONDS": "2"}
         log = open(self.log_dir / f"worker{len(self.procs)}.log", "wb")  # noqa: SIM115
         proc = subprocess.Popen(
             [sys.executable, "-m", "workers", "--database", self.url, "--poll-interval", "0.2"],

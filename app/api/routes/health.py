@@ -11,8 +11,8 @@ from sqlalchemy.exc import SQLAlchemyError
 
 from app import metrics
 from app.api.deps import SessionDep
-from app.api.models import JOB_STATES
 from app.problems import ProblemError, problem_responses
+from moorlab.states import JOB_STATES
 from store import jobs
 
 log = logging.getLogger("moorlab.api")

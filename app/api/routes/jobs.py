@@ -12,9 +12,10 @@ from starlette.concurrency import run_in_threadpool
 
 from app.api.body import read_document
 from app.api.deps import CurrentOwner, SessionDep, SettingsDep
-from app.api.models import JobCreate, JobErrorPublic, JobList, JobPublic, JobState, duration_seconds
+from app.api.models import JobCreate, JobErrorPublic, JobList, JobPublic, duration_seconds
 from app.api.openapi_bodies import job_request_body
 from app.problems import ProblemError, problem_responses, validation_problem
+from moorlab.states import JobState
 from store import cases, jobs, records
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])

@@ -1,0 +1,57 @@
+"""The names of the time-domain output channels and force terms: the one registry of them.
+
+A light module (no numpy import), so that the case model can use it without loading the solver.
+:func:`engine.solver.simulate` produces these channels (a subset, by what the problem holds);
+the case checks (``moorlab.case.checks``) use :func:`time_domain_channel_names` as the upper
+bound of a run's outputs for the size limit, and a test ties the two together.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+FORCE_NAMES = (
+    "mooring",
+    "current",
+    "wind",
+    "drift",
+    "drift_damping",
+    "line_damping",
+    "linear_damping",
+    "external",
+)
+"""The force terms of the time domain (``force.<name>.x|y|n`` channels), in output order."""
+VESSEL_MOTIONS = ("x", "y", "heading")
+"""Low-frequency DOF with ``.lf`` and ``.wf`` parts and their total."""
+VESSEL_VELOCITIES = ("u", "v", "r")
+VESSEL_WF_ONLY = ("z", "roll", "pitch")
+FORCE_AXES = ("x", "y", "n")
+
+
+def time_domain_channel_names(
+    point_names: Iterable[str], line_names: Iterable[str], *, waves: bool
+) -> list[str]:
+    """Every channel a time-domain run can produce, in a stable order.
+
+    Parameters
+    ----------
+    point_names : names of the reported points.
+    line_names : names of the mooring lines.
+    waves : whether the run has waves (adds ``wave.elevation``).
+    """
+    names = []
+    for q in VESSEL_MOTIONS:
+        names += [f"vessel.{q}", f"vessel.{q}.lf", f"vessel.{q}.wf"]
+    names += [f"vessel.{q}" for q in VESSEL_VELOCITIES]
+    names += [f"vessel.{q}.wf" for q in VESSEL_WF_ONLY]
+    for p in point_names:
+        for a in ("x", "y", "z"):
+            names += [f"point.{p}.{a}", f"point.{p}.{a}.lf", f"point.{p}.{a}.wf"]
+        names += [f"point.{p}.offset", f"point.{p}.offset.lf"]
+    for ln in line_names:
+        names += [f"line.{ln}.tension", f"line.{ln}.tension.lf", f"line.{ln}.tension.wf"]
+    for term in FORCE_NAMES:
+        names += [f"force.{term}.{a}" for a in FORCE_AXES]
+    if waves:
+        names.append("wave.elevation")
+    return names
