@@ -1,35 +1,22 @@
 """Reading request bodies: size limit (413), media type (415) and syntax (400).
 
+The document itself is parsed by the one case-document reader (:mod:`moorlab.case.io`).
+
 The case and job endpoints read their bodies here rather than through FastAPI's body parsing so
 that a case may come as YAML and every failure is a precise problem detail.
 """
 
 from __future__ import annotations
 
-import json
 from typing import Any
 
-import yaml
 from fastapi import Request
 
 from app.problems import ProblemError
+from moorlab.case.io import JSON_MEDIA_TYPES, YAML_MEDIA_TYPES, CaseFileError, parse_document
 
-
-class _NoAliasLoader(yaml.SafeLoader):
-    """Safe YAML without anchors/aliases (which could expand a small body into a huge one)."""
-
-    def compose_node(self, parent, index):  # type: ignore[no-untyped-def]
-        if self.check_event(yaml.AliasEvent):
-            raise yaml.YAMLError("YAML aliases (*name) are not accepted")
-        return super().compose_node(parent, index)
-
-
-def _reject_constant(name: str) -> float:
-    raise ValueError(f"{name} is not a number JSON allows")
-
-
-JSON_TYPES = frozenset({"application/json"})
-YAML_TYPES = frozenset({"application/yaml", "application/x-yaml", "text/yaml", "text/x-yaml"})
+JSON_TYPES = JSON_MEDIA_TYPES
+YAML_TYPES = YAML_MEDIA_TYPES
 
 
 def media_type(request: Request) -> str:
@@ -72,46 +59,13 @@ async def read_document(request: Request, *, max_bytes: int, allow_yaml: bool) -
         )
     raw = await read_limited(request, max_bytes)
     try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise ProblemError(
-            400, "the request body is not UTF-8 text", kind="malformed-body"
-        ) from exc
-    if not text.strip():
-        raise ProblemError(400, "the request body is empty", kind="malformed-body")
-    try:
-        if is_json:
-            data = json.loads(text, parse_constant=_reject_constant)
-        else:
-            data = yaml.load(text, Loader=_NoAliasLoader)  # noqa: S506 - a SafeLoader
-    except json.JSONDecodeError as exc:
-        raise ProblemError(
-            400,
-            f"the request body is not valid JSON: {exc.msg} at line {exc.lineno} "
-            f"column {exc.colno}",
-            kind="malformed-body",
-        ) from exc
-    except yaml.YAMLError as exc:
-        raise ProblemError(
-            400, f"the request body is not valid YAML: {exc}", kind="malformed-body"
-        ) from exc
-    except (ValueError, RecursionError) as exc:
-        raise ProblemError(
-            400, f"the request body is not valid JSON: {exc}", kind="malformed-body"
-        ) from exc
-    try:
-        json.dumps(data, allow_nan=False)
-    except (TypeError, ValueError) as exc:
-        raise ProblemError(
-            400,
-            f"the request body holds values JSON cannot carry (NaN, infinity, dates): {exc}",
-            kind="malformed-body",
-        ) from exc
-    if not isinstance(data, dict):
-        raise ProblemError(
-            422,
-            "the request body must be an object",
-            kind="validation-error",
-            errors=[{"field": "body", "reason": "expected an object"}],
-        )
-    return data
+        return parse_document(raw, fmt="json" if is_json else "yaml", subject="the request body")
+    except CaseFileError as exc:
+        if exc.kind == "not-a-mapping":
+            raise ProblemError(
+                422,
+                "the request body must be an object",
+                kind="validation-error",
+                errors=[{"field": "body", "reason": "expected an object"}],
+            ) from exc
+        raise ProblemError(400, str(exc), kind="malformed-body") from exc

@@ -12,40 +12,19 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-import yaml
 from pydantic import ValidationError
 
-from app.api.body import _NoAliasLoader
 from app.api.case_errors import ROOT, case_errors
 from moorlab.case import Case
+from moorlab.case.io import CaseFileError, format_for, parse_document
 
-
-class CaseFileError(ValueError):
-    """The uploaded text is not a JSON or YAML mapping."""
+__all__ = ["CaseFileError", "field_tree", "parse_case_file", "validate_case"]
 
 
 def parse_case_file(text: str, filename: str = "") -> dict[str, Any]:
-    """The mapping in a JSON or YAML case file (JSON when the name ends .json, else YAML)."""
-    if not text.strip():
-        raise CaseFileError("the case file is empty")
-    try:
-        if filename.lower().endswith(".json"):
-            data = json.loads(text)
-        else:
-            data = yaml.load(text, Loader=_NoAliasLoader)  # noqa: S506 - a SafeLoader
-    except json.JSONDecodeError as exc:
-        raise CaseFileError(
-            f"the file is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
-        ) from exc
-    except yaml.YAMLError as exc:
-        raise CaseFileError(f"the file is not valid YAML: {exc}") from exc
-    if not isinstance(data, dict):
-        raise CaseFileError("a case file holds a mapping (name, vessel, mooring, ...) at the top")
-    try:
-        json.dumps(data, allow_nan=False)
-    except (TypeError, ValueError) as exc:
-        raise CaseFileError(f"the file holds values JSON cannot carry: {exc}") from exc
-    return data
+    """The mapping in a JSON or YAML case file (JSON when the name ends .json, else YAML), read
+    by the one case-document reader (:func:`moorlab.case.io.parse_document`)."""
+    return parse_document(text, fmt=format_for(filename=filename), subject="the file")
 
 
 def validate_case(data: dict[str, Any]) -> tuple[Case | None, list[dict[str, str]]]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import yaml
 from pydantic import ValidationError
@@ -14,29 +14,116 @@ from moorlab.case.case import Case
 
 
 class CaseFileError(ValueError):
-    """A case file could not be parsed (bad JSON/YAML syntax, or not a mapping)."""
+    """A case document could not be read: not UTF-8, empty, bad JSON/YAML syntax, a YAML alias,
+    values JSON cannot carry (NaN, infinity, dates), or not a mapping.
+
+    ``kind`` says which (``encoding``, ``empty``, ``syntax``, ``not-json-safe``,
+    ``not-a-mapping``), so the API can answer 400 for a body it cannot read and 422 for one
+    that is read but is not an object.
+    """
+
+    def __init__(self, message: str, kind: str = "syntax") -> None:
+        super().__init__(message)
+        self.kind = kind
+
+
+DocumentFormat = Literal["json", "yaml"]
+JSON_MEDIA_TYPES = frozenset({"application/json"})
+YAML_MEDIA_TYPES = frozenset({"application/yaml", "application/x-yaml", "text/yaml", "text/x-yaml"})
+_SafeLoader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+"""PyYAML's C loader where it has one (several times faster than the pure-Python one)."""
+
+
+def _load_yaml(text: str) -> Any:
+    """Safe YAML without anchors/aliases, which could expand a small document into a huge one.
+
+    The event stream is checked for aliases first (the C parser's events are cheap), then the
+    document is loaded by the same safe loader."""
+    for event in yaml.parse(text, Loader=_SafeLoader):
+        if isinstance(event, yaml.AliasEvent):
+            raise yaml.YAMLError("YAML aliases (*name) are not accepted")
+    return yaml.load(text, Loader=_SafeLoader)  # noqa: S506 - a SafeLoader
+
+
+def _reject_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a number JSON allows")
+
+
+def format_for(*, media_type: str | None = None, filename: str | None = None) -> DocumentFormat:
+    """The format of a document from its media type (``application/json``, ``+json``, or a
+    YAML type) or, failing that, its file name (``.json``; anything else is YAML)."""
+    if media_type:
+        mtype = media_type.split(";")[0].strip().lower()
+        if mtype in JSON_MEDIA_TYPES or mtype.endswith("+json"):
+            return "json"
+        if mtype in YAML_MEDIA_TYPES:
+            return "yaml"
+    return "json" if (filename or "").lower().endswith(".json") else "yaml"
+
+
+def parse_document(
+    text: str | bytes, *, fmt: DocumentFormat | None = None, subject: str = "the case file"
+) -> dict[str, Any]:
+    """Parse a JSON or YAML case document into a mapping: the one reader of case documents.
+
+    YAML (the default: a superset of JSON) is read safely, without aliases; JSON refuses
+    ``NaN`` and ``Infinity``; either must give a mapping that JSON can carry. ``subject``
+    ("the request body", "the file") starts every message. Raises :class:`CaseFileError`.
+    """
+    if isinstance(text, bytes):
+        try:
+            text = text.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise CaseFileError(f"{subject} is not UTF-8 text", "encoding") from exc
+    if not text.strip():
+        raise CaseFileError(f"{subject} is empty", "empty")
+    try:
+        if fmt == "json":
+            data = json.loads(text, parse_constant=_reject_constant)
+        else:
+            data = _load_yaml(text)
+    except json.JSONDecodeError as exc:
+        raise CaseFileError(
+            f"{subject} is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
+        ) from exc
+    except yaml.YAMLError as exc:
+        raise CaseFileError(f"{subject} is not valid YAML: {exc}") from exc
+    except (ValueError, RecursionError) as exc:
+        name = "JSON" if fmt == "json" else "YAML"
+        raise CaseFileError(f"{subject} is not valid {name}: {exc}") from exc
+    try:
+        json.dumps(data, allow_nan=False)
+    except (TypeError, ValueError, RecursionError) as exc:
+        raise CaseFileError(
+            f"{subject} holds values JSON cannot carry (NaN, infinity, dates): {exc}",
+            "not-json-safe",
+        ) from exc
+    if not isinstance(data, dict):
+        raise CaseFileError(
+            f"{subject} must hold a mapping (name, vessel, mooring, ...) at the top",
+            "not-a-mapping",
+        )
+    return data
 
 
 def parse_case_text(text: str, *, fmt: str | None = None) -> dict[str, Any]:
-    """Parse JSON or YAML text into a mapping (YAML is a superset of JSON; ``fmt`` is a hint)."""
-    try:
-        data = json.loads(text) if fmt == "json" else yaml.safe_load(text)
-    except (json.JSONDecodeError, yaml.YAMLError) as exc:
-        raise CaseFileError(f"the case file is not valid {fmt or 'YAML/JSON'}: {exc}") from exc
-    if not isinstance(data, dict):
-        raise CaseFileError("a case file must hold a mapping (keys such as vessel, mooring, ...)")
-    return data
+    """:func:`parse_document` of a case file's text (``fmt`` "json" or "yaml", default YAML)."""
+    return parse_document(text, fmt="json" if fmt == "json" else "yaml")
 
 
 def load_case(path: str | Path) -> Case:
     """Read and validate a case file; raises CaseFileError or pydantic.ValidationError."""
+    return Case.model_validate(read_case_file(path))
+
+
+def read_case_file(path: str | Path) -> dict[str, Any]:
+    """The mapping in a case file (JSON when the name ends ``.json``, else YAML), unvalidated."""
     p = Path(path)
-    fmt = "json" if p.suffix.lower() == ".json" else "yaml"
     try:
-        text = p.read_text(encoding="utf-8")
+        raw = p.read_bytes()
     except OSError as exc:
-        raise CaseFileError(f"cannot read case file {p}: {exc.strerror}") from exc
-    return Case.model_validate(parse_case_text(text, fmt=fmt))
+        raise CaseFileError(f"cannot read case file {p}: {exc.strerror}", "unreadable") from exc
+    return parse_document(raw, fmt=format_for(filename=p.name), subject=f"the case file {p.name}")
 
 
 def case_json_schema() -> dict[str, Any]:

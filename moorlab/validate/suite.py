@@ -36,7 +36,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from moorlab.case import Case
-from moorlab.case.io import format_validation_error
+from moorlab.case.io import CaseFileError, format_validation_error, read_case_file
 
 
 class SuiteModel(BaseModel):
@@ -221,9 +221,9 @@ def _load_case(
         path = base / ref
         where = f"{where}.case ({path})"
         try:
-            data = _read_yaml(path)
-        except SuiteError as exc:
-            problems += [(where, r) for _, r in exc.problems]
+            data = read_case_file(path)
+        except CaseFileError as exc:
+            problems.append((where, str(exc)))
             return None, None
     if not isinstance(data, dict):
         problems.append((where, "a case must be a mapping (keys such as vessel, mooring, ...)"))
