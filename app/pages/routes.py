@@ -22,7 +22,7 @@ from app.api.routes.jobs import _submit, job_public
 from app.pages import view
 from app.pages.plan import plan_geometry
 from app.pages.plot_specs import available_plots
-from app.pages.stats_table import statistics_tables
+from app.pages.stats_table import seed_choices, statistics_tables
 from app.pages.templating import templates
 from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
 from app.problems import ProblemError
@@ -117,7 +117,7 @@ def _result_context(session: Session, job_id: str, case_json: dict[str, Any]) ->
         "analysis": meta.get("analysis", ""),
         "facts": view.summary_facts(meta.get("analysis", ""), summary),
         "tables": statistics_tables(rows, descriptions),
-        "seeds": list(dict.fromkeys(str(r.get("seed")) for r in rows)),
+        "seeds": seed_choices(rows),
         "plots": plots,
         "config": {
             "job_id": job_id,

@@ -60,6 +60,30 @@ def fmt_number(value: Any) -> str:
     return f"{v:.6g}"
 
 
+def fmt_sig(value: Any, digits: int = 4) -> str:
+    """A number for a table of engineering values: ``digits`` significant figures, no
+    exponent between 10^-3 and 10^15 (integers grouped by thin spaces from 10^4 on), trailing
+    zeros dropped: 2740, 45.32, 0.4521, 12 346 (thin spaces), 1.23e-05."""
+    if value is None:
+        return "–"
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return str(value)
+    v = float(value)
+    if not math.isfinite(v):
+        return "–"
+    a = abs(v)
+    if a == 0.0:
+        return "0"
+    if a >= 10.0**digits and a < 1e15:
+        return f"{v:,.0f}".replace(",", "\u202f")
+    if a < 1e-3:
+        return f"{v:.{max(1, digits - 1)}g}"
+    text = f"{v:.{digits}g}"
+    if "e" in text:  # 9999.6 rounds up to 1e+04 at four figures
+        return f"{v:,.0f}".replace(",", "\u202f")
+    return text
+
+
 def quantity(value: Any, unit: str, decimals: int | None = None) -> str:
     """A number and its unit joined by a no-break space; ``decimals`` fixes the decimals (for
     positions and angles, where 7e-14 m is round-off, not information)."""

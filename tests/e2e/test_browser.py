@@ -30,6 +30,7 @@ import yaml
 from tests.e2e.service import serving
 from tests.pages.pages_data import (
     RESTORING_EXAMPLE,
+    single_seed_time_result,
     small_restoring_case,
     store_synthetic_job,
     synthetic_time_result,
@@ -64,6 +65,19 @@ INKED_PIXELS_JS = """(canvas) => {
   for (let i = 0; i < data.length; i += 4) if (data[i + 3] > 0) inked++;
   return {width: canvas.width, height: canvas.height, inked: inked};
 }"""
+# How many canvas pixels are a curve: opaque and coloured (the palette's colours), unlike the grey
+# axes, grid and labels and the translucent envelope bands. A blank plot has none.
+CURVE_PIXELS_JS = """(canvas) => {
+  const ctx = canvas.getContext("2d");
+  const {data} = ctx.getImageData(0, 0, canvas.width, canvas.height);
+  let curve = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    const hi = Math.max(data[i], data[i + 1], data[i + 2]);
+    const lo = Math.min(data[i], data[i + 1], data[i + 2]);
+    if (data[i + 3] > 128 && hi - lo > 80) curve++;
+  }
+  return {width: canvas.width, curve: curve};
+}"""
 
 
 @pytest.fixture(scope="module")
@@ -71,8 +85,9 @@ def service(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]
     tmp = tmp_path_factory.mktemp("browser")
     url = f"sqlite:///{tmp / 'db.sqlite'}"
     timed = store_synthetic_job(url)
+    single = store_synthetic_job(url, single_seed_time_result)
     with serving(tmp, url) as (base, _proc):
-        yield {"base": base, "timed": timed, "tmp": tmp}
+        yield {"base": base, "timed": timed, "single": single, "tmp": tmp}
 
 
 @pytest.fixture
@@ -155,6 +170,13 @@ def assert_canvases_drawn(pg: Any, figure: str) -> None:
     assert stats["inked"] > 0.01 * stats["width"] * stats["height"], stats
 
 
+def assert_curves_drawn(pg: Any, figure: str) -> None:
+    """The figure's canvas has axes and at least one curve across it (coloured pixels)."""
+    assert_canvases_drawn(pg, figure)
+    stats = pg.query_selector(f'figure[data-plot="{figure}"] canvas').evaluate(CURVE_PIXELS_JS)
+    assert stats["curve"] > 0.5 * stats["width"], (figure, stats)
+
+
 def table_numbers(pg: Any) -> dict[tuple[str, str], dict[str, float | None]]:
     rows = pg.eval_on_selector_all(
         "table.stats tbody tr",
@@ -195,7 +217,7 @@ def test_submit_watch_and_read_a_restoring_job(service: dict[str, Any], page: An
     assert progress == sorted(progress), "progress never goes back"
 
     for figure in ("series.restoring.dir0", "series.restoring.dir90", "series.restoring.yaw"):
-        assert_canvases_drawn(page, figure)
+        assert_curves_drawn(page, figure)
     page.wait_for_selector('figure[data-plot="plan"] .plan[data-rendered]')
     svgs = page.query_selector_all('figure[data-plot="plan"] svg')
     assert len(svgs) == 2
@@ -287,7 +309,7 @@ def test_time_series_zoom_refetches_and_spectra_are_logarithmic(
     )
     page.goto(f"{base}/jobs/{job_id}")
     assert_canvases_drawn(page, "series.time")
-    assert_canvases_drawn(page, "spectra.psd")
+    assert_curves_drawn(page, "spectra.psd")
     # the plan view draws last (after fetching the tracks); drag only once the layout is still
     page.wait_for_selector('figure[data-plot="plan"] .plan[data-rendered]')
 
@@ -385,6 +407,86 @@ def test_time_series_zoom_refetches_and_spectra_are_logarithmic(
     page.set_viewport_size(PHONE)
     page.wait_for_timeout(300)
     shoot(page, "job-time-domain-phone")
+
+
+LAPTOP_1280 = {"width": 1280, "height": 800}
+
+# Per statistics table: its box, its scroll box's and its card's right edges, and how far it
+# scrolls; the page's own width.
+TABLE_FIT_JS = """() => ({
+  page: document.documentElement.scrollWidth, viewport: window.innerWidth,
+  tables: Array.from(document.querySelectorAll("#statistics .table-wrap")).map((w) => ({
+    unit: w.querySelector("table").dataset.unit,
+    wrapRight: w.getBoundingClientRect().right,
+    cardRight: w.closest(".card").getBoundingClientRect().right,
+    scrollWidth: w.scrollWidth, clientWidth: w.clientWidth}))})"""
+
+
+def test_a_single_seed_time_domain_job_draws_spectra_and_fits_its_tables(
+    service: dict[str, Any], page: Any
+) -> None:
+    """The time-domain analysis' own post-processing (Welch spectra from 0 Hz, every statistics
+    and design-check column), one seed, at a 1280 px laptop width."""
+    page.set_viewport_size(LAPTOP_1280)
+    page.goto(f"{service['base']}/jobs/{service['single']}")
+    # the spectra start at 0 Hz, which a log axis cannot show: the curves are drawn all the same
+    assert_curves_drawn(page, "spectra.spectra.time")
+    assert_curves_drawn(page, "series.time")
+    shown = page.eval_on_selector(
+        'figure[data-plot="spectra.spectra.time"] .chart',
+        "(el) => ({x0: el.uplot.data[0][0], min: el.uplot.scales.x.min})",
+    )
+    assert shown["x0"] > 0 and shown["min"] > 0, shown
+
+    # one seed: each channel once (its aggregate row), no seed column and no seed filter
+    rows = page.eval_on_selector_all(
+        "table.stats tbody tr", "(trs) => trs.map((tr) => [tr.dataset.channel, tr.dataset.seed])"
+    )
+    channels = [c for c, _ in rows]
+    assert sorted(channels) == sorted(set(channels)) and len(channels) == 4, rows
+    assert {s for _, s in rows} == {"all"}
+    assert page.query_selector("#seed-filter") is None
+    assert not page.query_selector_all("table.stats thead th button:text-is('seed')")
+    # engineering units in the headings, four significant figures in the cells
+    heads = page.eval_on_selector_all(
+        "table.stats[data-unit='N'] thead th", "(ths) => ths.map((th) => th.textContent.trim())"
+    )
+    assert any(h.startswith("mean [kN]") for h in heads), heads
+    mean = page.inner_text(
+        "table.stats[data-unit='N'] tr[data-channel='line.1.tension'] td[data-key='mean']"
+    )
+    api = httpx.get(f"{service['base']}/v1/jobs/{service['single']}/statistics").json()["rows"]
+    exact = next(r["mean"] for r in api if r["channel"] == "line.1.tension" and r["seed"] == "all")
+    assert mean == f"{exact / 1e3:.4g}", (mean, exact)
+
+    # wide tables scroll inside their card; the page itself does not scroll sideways
+    fit = page.evaluate(TABLE_FIT_JS)
+    assert fit["page"] <= fit["viewport"], fit
+    for t in fit["tables"]:
+        assert t["wrapRight"] <= t["cardRight"] + 0.5, t
+    wide = [t for t in fit["tables"] if t["unit"] == "N"][0]
+    assert wide["scrollWidth"] > wide["clientWidth"], wide  # the design-check columns scroll
+    # the last column (after scrolling) lies inside the card
+    page.eval_on_selector(
+        "#statistics .table-wrap:has(table[data-unit='N'])",
+        "(w) => { w.scrollLeft = w.scrollWidth; }",
+    )
+    last = page.eval_on_selector(
+        "table.stats[data-unit='N'] thead th:last-child",
+        "(th) => [th.getBoundingClientRect().right,"
+        " th.closest('.card').getBoundingClientRect().right]",
+    )
+    assert last[0] <= last[1] + 0.5, last
+    # ... the channel names stay in view, and the page says that the table scrolls
+    name = page.eval_on_selector(
+        "table.stats[data-unit='N'] tbody th",
+        "(th) => [th.getBoundingClientRect().left, th.closest('.table-wrap')"
+        ".getBoundingClientRect().left]",
+    )
+    assert abs(name[0] - name[1]) < 1.0, name
+    hint = "#statistics .table-wrap:has(table[data-unit='N']) + .table-hint"
+    assert page.is_visible(hint) and "scroll" in page.inner_text(hint)
+    shoot(page, "job-single-seed-1280")
 
 
 def test_cancel_button_cancels_a_running_job(slow_service: str, page: Any) -> None:

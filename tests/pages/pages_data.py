@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from moorlab.analysis.post import add_tension_design_check, time_spectra, time_statistics
 from moorlab.case import Case
 from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
 from workers import queue, store
@@ -106,8 +107,41 @@ def synthetic_time_result(case: dict[str, Any], n: int = 20_000) -> AnalysisResu
     )
 
 
-def store_synthetic_job(url: str) -> str:
-    """Queue a job of the static example and complete it with the synthetic time result."""
+def single_seed_time_result(case: dict[str, Any], n: int = 4_000) -> AnalysisResult:
+    """One seed of a 3-hour-like record through the time-domain analysis' own post-processing
+    (statistics with MPMs, the tension design check and the Welch spectra, whose first bin is
+    0 Hz), on the case's lines: every column a real time-domain job's table has."""
+    t = np.arange(n) * 0.5
+    rng = np.random.default_rng(7)
+    x = 20.0 + 8.0 * np.sin(2 * np.pi * t / 120.0) + 0.3 * rng.standard_normal(n)
+    yaw = 1.5 * np.sin(2 * np.pi * t / 300.0) + 0.05 * rng.standard_normal(n)
+    tension = 2.74e6 + 2.0e5 * np.sin(2 * np.pi * t / 120.0) + 4e4 * rng.standard_normal(n)
+    channels = [
+        ChannelInfo("vessel.x", "m", "Earth-frame X of the reference point"),
+        ChannelInfo("vessel.yaw", "deg", "Yaw of the vessel"),
+        ChannelInfo("line.1.tension", "N", "Line 1 fairlead tension per leg"),
+        ChannelInfo("line.2.tension", "N", "Line 2 fairlead tension per leg"),
+    ]
+    values = np.array([[x, yaw, tension, 0.9 * tension]])
+    block = SeriesBlock("time", ChannelInfo("time", "s", "Time"), t, channels, values)
+    stats = time_statistics(block)
+    add_tension_design_check(stats, {"line.1.tension": 1.0888e7, "line.2.tension": 1.0888e7})
+    spectra, meta = time_spectra(block)
+    result = synthetic_time_result(case, n=100)
+    summary = {**result.summary, "spectra": {spectra.name: meta}}
+    return AnalysisResult(
+        analysis="time_domain",
+        channels=channels,
+        statistics=stats,
+        summary=summary,
+        series=[block],
+        spectra=[spectra],
+    )
+
+
+def store_synthetic_job(url: str, make: Any = None) -> str:
+    """Queue a job of the static example and complete it with a synthetic time result (``make``,
+    default :func:`synthetic_time_result`)."""
     engine = create_db_engine(url)
     migrate(engine)
     session = make_session_factory(engine)()
@@ -124,7 +158,7 @@ def store_synthetic_job(url: str) -> str:
         engine=engine,
         job_id=job.id,
         lease_token=claimed.lease_token,
-        result=synthetic_time_result(case.case),
+        result=(make or synthetic_time_result)(case.case),
     )
     engine.dispose()
     return job.id

@@ -124,7 +124,7 @@ def test_time_domain_job_page_handles_time_series_and_spectra(site: dict[str, An
     assert series.find("select", name="seed") is not None
     assert series.find("input", name="start") is not None
     heads = [th.text for th in doc.find_all("th") if th.attrs.get("data-key")]
-    assert "MPM [N]" in heads and "utilisation [-]" in heads
+    assert "MPM [kN]" in heads and "utilisation [-]" in heads  # tensions in kN
     assert "seed" in [th.text for th in doc.find_all("th")]
     page = stats_from_page(doc)
     api = c.get(f"/v1/jobs/{job}/statistics").json()["rows"]

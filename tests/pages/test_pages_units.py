@@ -7,14 +7,21 @@ import importlib.util
 import json
 import math
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from app.pages import view
 from app.pages.plan import hull_outline, plan_geometry, to_earth
-from app.pages.stats_table import column_unit, statistics_tables
+from app.pages.stats_table import (
+    column_unit,
+    display_scale,
+    rows_to_show,
+    seed_choices,
+    statistics_tables,
+)
 from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
-from tests.pages.pages_data import small_restoring_case
+from tests.pages.pages_data import single_seed_time_result, small_restoring_case
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -108,7 +115,9 @@ def test_statistics_tables_group_by_unit_with_units_on_every_column() -> None:
         ("utilisation", "-"),
     ]
     assert [c["key"] for c in lengths["columns"]] == ["mean", "std", "min", "max", "mpm"]
-    assert forces["show_seed"] and len(forces["rows"]) == 2
+    # one seed: the tension shows its aggregate row only; vessel.x, without one, its seed row
+    assert not forces["show_seed"] and [r["seed"] for r in forces["rows"]] == ["all"]
+    assert [r["seed"] for r in lengths["rows"]] == [0]
     assert lengths["rows"][0]["description"] == "X of the reference point"
     assert lengths["rows"][0]["cells"][0] == {"key": "mean", "value": 3.0, "text": "3"}
 
@@ -117,6 +126,86 @@ def test_column_units_of_further_statistics() -> None:
     assert column_unit("mpm", "N") == "N"
     assert column_unit("utilisation", "N") == "-"
     assert column_unit("tz_s", "N") == "s"
+
+
+def test_column_units_of_the_time_domain_columns() -> None:
+    for key in ("safety_factor", "utilisation_dnv_uls_cc1", "n_cycles", "kurtosis"):
+        assert column_unit(key, "N") == "-", key
+    assert column_unit("mbl", "N") == "N" and column_unit("mean_of_maxima", "deg") == "deg"
+
+
+def test_engineering_prefixes_keep_forces_and_moments_below_ten_thousand() -> None:
+    assert display_scale("N", 999.0) == (1.0, "N")
+    assert display_scale("N", 2.74e6) == (1e-3, "kN")
+    assert display_scale("N", 9.99e6) == (1e-3, "kN")
+    assert display_scale("N", 1.2e7) == (1e-6, "MN")
+    assert display_scale("N m", 5e6) == (1e-3, "kN m")
+    assert display_scale("N m", 3e8) == (1e-6, "MN m")
+    for unit in ("m", "deg", "s", "-"):
+        assert display_scale(unit, 5e6) == (1.0, unit)
+
+
+def test_four_significant_figures() -> None:
+    assert view.fmt_sig(2742.9887) == "2743"
+    assert view.fmt_sig(146.65167) == "146.7"
+    assert view.fmt_sig(0.49252778) == "0.4925"
+    assert view.fmt_sig(-0.0273747) == "-0.02737"
+    assert view.fmt_sig(20.0) == "20"
+    assert view.fmt_sig(10888.0) == "10\u202f888"  # integers from 10^4 on, grouped
+    assert view.fmt_sig(9999.6) == "10\u202f000"
+    assert view.fmt_sig(7.19e-5) == "7.19e-05"
+    assert view.fmt_sig(0.0) == "0" and view.fmt_sig(None) == "–"
+    assert view.fmt_sig(float("inf")) == "–"
+
+
+def test_a_single_seed_time_domain_table_in_engineering_units() -> None:
+    """The time-domain analysis' own rows (statistics, MPM, design check), one seed."""
+    rows = single_seed_time_result({"mooring": {"lines": []}}).statistics
+    assert {r["seed"] for r in rows} == {0, "all"}
+    shown = rows_to_show(rows)
+    assert [r["seed"] for r in shown] == ["all"] * 4  # each channel once: its aggregate row
+    assert seed_choices(rows) == []
+    tables = {t["unit"]: t for t in statistics_tables(rows)}
+    assert set(tables) == {"m", "deg", "N"}
+    forces = tables["N"]
+    assert forces["unit_shown"] == "kN" and not forces["show_seed"]
+    units = {c["key"]: c["unit"] for c in forces["columns"]}
+    assert units["mean"] == units["mpm"] == units["mbl"] == "kN"  # the MBL follows the channel
+    assert units["tz_s"] == "s" and units["safety_factor"] == "-" and units["n_cycles"] == "-"
+    assert units["mpm_method"] is None and units["design_factors_verified"] is None
+    line1 = next(r for r in forces["rows"] if r["channel"] == "line.1.tension")
+    cells = {c["key"]: c for c in line1["cells"]}
+    exact = next(r for r in rows if r["channel"] == "line.1.tension" and r["seed"] == "all")
+    for key in ("mean", "std", "max", "mpm"):
+        assert cells[key]["value"] == exact[key]  # the SI value, for sorting and the API
+        text = cells[key]["text"]
+        assert float(text) == float(f"{exact[key] / 1e3:.4g}"), (key, text)
+        assert len(text.replace("-", "").replace(".", "").lstrip("0")) <= 4, text
+    assert cells["mbl"]["text"] == "10\u202f888"
+    assert cells["n_cycles"]["text"] == str(int(exact["n_cycles"]))
+    assert cells["design_factors_verified"]["text"] == "no"
+    assert cells["mpm_method"]["text"] == "rayleigh"
+    yaw = tables["deg"]["rows"][0]["cells"][0]
+    assert yaw["text"] == f"{exact_of(rows, 'vessel.yaw', 'mean'):.4g}"
+
+
+def exact_of(rows: list[dict[str, Any]], channel: str, key: str) -> float:
+    return float(next(r[key] for r in rows if r["channel"] == channel and r["seed"] == "all"))
+
+
+def test_several_seeds_keep_every_row_and_the_filter() -> None:
+    rows = [
+        {"channel": "a", "unit": "N", "seed": s, "mean": 1.5e6, "std": 0.0, "min": 1.0, "max": 2.0}
+        for s in (0, 1, "all")
+    ]
+    assert rows_to_show(rows) == rows
+    assert seed_choices(rows) == ["0", "1", "all"]
+    (table,) = statistics_tables(rows)
+    assert table["show_seed"] and len(table["rows"]) == 3
+    assert table["rows"][0]["cells"][0]["text"] == "1500"  # kN
+    intervals = statistics_tables([{**rows[2], "mpm": 2.2e6, "mpm_ci90": [2.0e6, 2.5e6]}])
+    ci = next(c for c in intervals[0]["rows"][0]["cells"] if c["key"] == "mpm_ci90")
+    assert ci["text"] == "2000 – 2500"
 
 
 def test_field_tree_hangs_each_error_on_its_field_or_nearest_parent() -> None:

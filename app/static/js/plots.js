@@ -95,11 +95,18 @@
     for (const u of units) shown[u] = log ? [1, u] : displayScale(u, peak[u]);
     const axisLabel = body.axis.name + " [" + (body.axis.unit || "-") + "]";
     const first = body.axis.values;
-    const x = banded ? first.map((a, k) => (a + body.axis.last[k]) / 2) : first;
+    const mid = banded ? first.map((a, k) => (a + body.axis.last[k]) / 2) : first;
+    // A logarithmic abscissa has no place for 0 (the 0 Hz bin of a Welch spectrum): uPlot would
+    // take log10(0) = -Infinity as the scale's minimum and draw no curve at all. Those samples
+    // are left out, as app/plots.py leaves them out of the images.
+    const keep = log ? mid.map((v, k) => (v !== null && v > 0 ? k : -1)).filter((k) => k >= 0) : null;
+    const pick = (values) => (keep ? keep.map((k) => values[k]) : values);
+    const x = pick(mid);
     const data = [x];
     const series = [{ label: axisLabel }];
     const bands = [];
-    const scaled = (values, f) => values.map((v) => (v === null || (log && v <= 0) ? null : v * f));
+    const scaled = (values, f) =>
+      pick(values).map((v) => (v === null || (log && v <= 0) ? null : v * f));
     body.channels.forEach((ch) => {
       const i = colourIndex(spec, ch.name);
       const u = ch.unit || "-";

@@ -1,5 +1,6 @@
 // Sortable tables: a button in each column heading sorts the rows by that column; aria-sort says
-// how. Numeric columns sort by the exact value in data-value (empty cells last).
+// how. Numeric columns sort by the exact value in data-value (empty cells last). A table wider
+// than its card gets data-overflow, which shows the hint to scroll it.
 "use strict";
 (function () {
   function cellKey(row, index, numeric) {
@@ -37,6 +38,15 @@
         tr.hidden = seed !== "" && tr.dataset.seed !== seed;
       });
     });
+  }
+  // A table wider than its card scrolls inside it; mark it so that the page says so.
+  const wraps = document.querySelectorAll(".table-wrap");
+  function markOverflow() {
+    wraps.forEach((w) => { w.toggleAttribute("data-overflow", w.scrollWidth > w.clientWidth + 1); });
+  }
+  if (wraps.length) {
+    markOverflow();
+    new ResizeObserver(markOverflow).observe(document.body);
   }
   document.querySelectorAll("table.sortable").forEach((table) => {
     table.querySelectorAll("thead th button[data-sort]").forEach((button) => {
