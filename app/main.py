@@ -139,13 +139,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         description=DESCRIPTION,
         lifespan=lifespan,
         separate_input_output_schemas=False,
+        docs_url=None,  # /docs is app.pages.docs, from the vendored Swagger UI (no CDN)
+        redoc_url=None,  # no ReDoc: one documentation viewer, vendored
     )
     app.state.settings = settings
     app.state.request_counter = metrics.RequestCounter()
     install_problem_handlers(app)
     for module in (cases, jobs, studies, results, schema, health):
         app.include_router(module.router)
-    pages.install(app)  # the browser pages, the progress stream, plot images and /static
+    pages.install(app)  # the browser pages, the progress stream, plot images, /docs and /static
     app.add_middleware(LimitBodySize, max_bytes=settings.max_body_bytes)
     app.add_middleware(metrics.CountRequests, counter=app.state.request_counter)
     app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]

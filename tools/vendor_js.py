@@ -1,8 +1,10 @@
 """Copy the pinned browser libraries from node_modules into app/static/vendor/.
 
-The pages have no build step: the charting library (uPlot) is pinned in package.json, installed
-with ``npm ci`` and copied here by this script; the copies are committed, so neither CI nor a
-deployment runs npm. ``app/static/vendor/MANIFEST.json`` records each file's version and SHA-256.
+The pages have no build step: the charting library (uPlot) and the API documentation's Swagger UI
+(swagger-ui-dist: its bundle, stylesheet and favicon only, so that /docs needs no CDN) are pinned
+in package.json, installed with ``npm ci`` and copied here by this script; the copies are
+committed, so neither CI nor a deployment runs npm. ``app/static/vendor/MANIFEST.json`` records
+each file's version and SHA-256.
 
     npm ci && python tools/vendor_js.py          # refresh the vendored copies
     python tools/vendor_js.py --check            # the copies match the manifest and package.json
@@ -25,6 +27,17 @@ MANIFEST = VENDOR / "MANIFEST.json"
 # package -> (source files under node_modules/<package>, destination folder under vendor/)
 FILES: dict[str, tuple[tuple[str, ...], str]] = {
     "uplot": (("dist/uPlot.iife.min.js", "dist/uPlot.min.css", "LICENSE"), "uplot"),
+    "swagger-ui-dist": (
+        (
+            "swagger-ui-bundle.js",
+            "swagger-ui.css",
+            "favicon-32x32.png",
+            "LICENSE",
+            "NOTICE",
+            "swagger-ui-bundle.js.LICENSE.txt",
+        ),
+        "swagger-ui",
+    ),
 }
 
 

@@ -1,4 +1,5 @@
-"""The browser pages: jobs list, job page, case submission, live progress and plot images.
+"""The browser pages: jobs list, job page, case submission, live progress, plot images and the
+API documentation (/docs, from vendored Swagger UI).
 
 ``install(app)`` registers the routers and the static files; ``app.main`` calls it.
 """
@@ -14,9 +15,10 @@ STATIC_DIR = Path(__file__).resolve().parents[1] / "static"
 
 
 def install(app: FastAPI) -> None:
-    """Add the pages, the progress stream and the plot images to ``app``; serve /static."""
-    from app.pages import events, plot_routes, routes
+    """Add the pages, the progress stream, the plot images and /docs to ``app``; serve /static.
+    ``app`` is created with ``docs_url=None, redoc_url=None`` (FastAPI's own pages load a CDN)."""
+    from app.pages import docs, events, plot_routes, routes
 
-    for module in (routes, events, plot_routes):
+    for module in (routes, events, plot_routes, docs):
         app.include_router(module.router)
     app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")

@@ -489,6 +489,42 @@ def test_a_single_seed_time_domain_job_draws_spectra_and_fits_its_tables(
     shoot(page, "job-single-seed-1280")
 
 
+def test_api_docs_render_offline(service: dict[str, Any], browser: Any) -> None:
+    """/docs with every request to another host refused: Swagger UI comes from the package and
+    renders the service's operations."""
+    context = browser.new_context(viewport=LAPTOP)
+    local = httpx.URL(service["base"]).host
+    outside: list[str] = []
+
+    def only_local(route: Any) -> None:
+        if httpx.URL(route.request.url).host == local:
+            route.continue_()
+        else:
+            outside.append(route.request.url)
+            route.abort()
+
+    context.route("**/*", only_local)
+    pg = context.new_page()
+    errors: list[str] = []
+    pg.on("pageerror", lambda exc: errors.append(str(exc)))
+    pg.goto(f"{service['base']}/docs")
+    pg.wait_for_selector(".swagger-ui .opblock", timeout=30_000)
+    spec = httpx.get(f"{service['base']}/openapi.json").json()
+    n_ops = sum(
+        1
+        for item in spec["paths"].values()
+        for method in item
+        if method in ("get", "post", "put", "patch", "delete")
+    )
+    pg.wait_for_function(f"document.querySelectorAll('.swagger-ui .opblock').length >= {n_ops}")
+    assert pg.query_selector(".swagger-ui .opblock-summary-path[data-path='/v1/jobs']")
+    assert "moorlab" in pg.inner_text(".swagger-ui .info .title")
+    shoot(pg, "docs-offline-laptop")
+    context.close()
+    assert not outside, outside
+    assert not errors, errors
+
+
 def test_cancel_button_cancels_a_running_job(slow_service: str, page: Any) -> None:
     base = slow_service
     r = httpx.post(f"{base}/v1/jobs", json={"case": small_restoring_case()})

@@ -2,16 +2,22 @@
 
 from __future__ import annotations
 
+import fnmatch
+import json
+import re
+import tomllib
 from pathlib import Path
 from typing import Any
 
 import pytest
 import yaml
 
-from app.pages import events, routes
+from app.pages import docs, events, routes
 from tests.app.conftest import make_client
 from tests.pages.html_parse import parse
 from tests.pages.pages_data import RESTORING_EXAMPLE, small_restoring_case
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_home_redirects_to_the_jobs_list(site: dict[str, Any]) -> None:
@@ -163,6 +169,51 @@ def test_static_files_are_served(site: dict[str, Any]) -> None:
         "/static/vendor/uplot/uPlot.iife.min.js",
     ):
         assert c.get(path).status_code == 200, path
+
+
+def test_api_docs_are_served_from_the_package_without_any_outside_host(
+    site: dict[str, Any],
+) -> None:
+    c = site["client"]
+    r = c.get("/docs")
+    assert r.status_code == 200 and "SwaggerUIBundle" in r.text
+    # every URL the page names is a path of this service: no CDN, no validator, no favicon host
+    urls = re.findall(r"""(?:src|href|url)\s*[=:]\s*["']([^"']+)["']""", r.text)
+    assert urls and all(u.startswith("/") and not u.startswith("//") for u in urls), urls
+    assert "http://" not in r.text and "https://" not in r.text
+    assert '"validatorUrl": null' in r.text
+    doc = parse(r.text)
+    assets = [e.attrs["src"] for e in doc.find_all("script") if "src" in e.attrs]
+    assets += [e.attrs["href"] for e in doc.find_all("link")]
+    assert set(assets) == {
+        docs.SWAGGER_JS,
+        docs.SWAGGER_CSS,
+        docs.SWAGGER_FAVICON,
+    }
+    for path in assets:
+        got = c.get(path)
+        assert got.status_code == 200 and len(got.content) > 0, path
+    assert "'/openapi.json'" in r.text and c.get("/openapi.json").status_code == 200
+    # FastAPI's CDN pages are gone: ReDoc is not served, nor the OAuth redirect helper
+    assert c.get("/redoc").status_code == 404
+    assert c.get("/docs/oauth2-redirect").status_code == 404
+
+
+def test_vendored_swagger_ui_matches_the_pin_and_ships_with_the_package() -> None:
+    pin = json.loads((ROOT / "package.json").read_text())["dependencies"]["swagger-ui-dist"]
+    manifest = json.loads((ROOT / "app/static/vendor/MANIFEST.json").read_text())
+    ours = {k: v for k, v in manifest.items() if v["package"] == "swagger-ui-dist"}
+    assert {Path(k).name for k in ours} >= {
+        "swagger-ui-bundle.js",
+        "swagger-ui.css",
+        "favicon-32x32.png",
+        "LICENSE",
+    }
+    assert {v["version"] for v in ours.values()} == {pin}
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    patterns = data["package-data"]["app"]
+    for rel in ours:
+        assert any(fnmatch.fnmatch(f"static/vendor/{rel}", p) for p in patterns), rel
 
 
 def test_events_stream_ends_with_the_finished_job(site: dict[str, Any]) -> None:
