@@ -79,7 +79,6 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import czt
 
 from engine.errors import EngineInputError
 
@@ -186,6 +185,8 @@ def _chirp_sum(c: ComplexArray, step: float, t0: float, dt: float, n_t: int) -> 
     """
     m = np.arange(c.shape[-2])
     shifted = c * np.exp(1j * step * t0 * m)[:, None]
+    from scipy.signal import czt  # lazy: scipy.signal imports scipy.stats (~1 s)
+
     out = czt(shifted, m=n_t, w=np.exp(1j * step * dt), a=1.0, axis=-2)
     return out
 

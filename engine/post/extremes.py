@@ -44,7 +44,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import stats as sp_stats
 
 from engine.errors import ConvergenceError, EngineInputError
 
@@ -242,6 +241,8 @@ def gumbel_mpm(
         ``method='gumbel_mle'`` or ``'gumbel_moments'``; parameters ``location``, ``scale``,
         ``n_maxima``, ``duration_ratio``; ``value = location + scale ln(duration_ratio)``.
     """
+    from scipy import stats as sp_stats  # lazy: scipy.stats takes ~1 s to import
+
     rows, shape = _maxima_rows(maxima, axis)
     k = _positive("duration_ratio", duration_ratio)
     if not 0.0 < confidence < 1.0:
@@ -357,6 +358,8 @@ def weibull_peaks_mpm(
         ``method='weibull_peaks'``; parameters ``threshold``, ``shape``, ``scale``,
         ``location``, ``n_peaks``, ``peak_rate_per_s``, ``n_expected``.
     """
+    from scipy import stats as sp_stats  # lazy: scipy.stats takes ~1 s to import
+
     xa = np.asarray(x, dtype=float)
     if xa.ndim < 2:
         raise EngineInputError(f"x must be (n_seeds, ..., n_samples), got shape {xa.shape}")

@@ -28,7 +28,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import fft as sp_fft
-from scipy import signal
 
 from engine.errors import EngineInputError
 
@@ -228,6 +227,8 @@ def welch_spectrum(
     block = max(1, _ROW_BLOCK_SAMPLES // n)
     freq: FloatArray = np.asarray(np.fft.rfftfreq(seg, dt), dtype=float)
     try:
+        from scipy import signal  # lazy: scipy.signal imports scipy.stats (~1 s)
+
         win = np.asarray(signal.get_window(window, seg), dtype=float)
     except ValueError as exc:
         raise EngineInputError(f"window {window!r} is not a scipy.signal window: {exc}") from None
