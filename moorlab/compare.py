@@ -1,9 +1,11 @@
 """A study's comparison table: one statistic per channel and variant, with % differences.
 
-``difference_pct = 100 (value - base) / |base|`` (the same definition as
-``engine.post.compare_variants``, which ``moorlab run`` uses); here it is ``None`` whenever the base
-value is 0 or either value is missing, because the service's table is JSON (no NaN). Pure Python:
-the web layer reads it and must not import the engine.
+The one comparison of a study, used by ``moorlab run`` (:mod:`moorlab.analysis.study`) and by
+``/v1/studies`` (:mod:`store.studies`). ``difference_pct = 100 (value - base) / |base|`` (the
+definition of ``engine.post.percent_difference``); it is ``None`` where that is undefined (a
+base of 0 with another value, or a missing value), because the tables are JSON (no NaN); a base
+of 0 and a value of 0 differ by 0 %. Pure Python: the web layer reads it and must not import
+the engine.
 """
 
 from __future__ import annotations
@@ -27,9 +29,13 @@ def finite_or_none(value: object) -> float | None:
 
 
 def percent_difference(value: float | None, base: float | None) -> float | None:
-    """``100 (value - base) / |base|``; None when either is None or the base is 0."""
-    if value is None or base is None or base == 0.0:
+    """``100 (value - base) / |base|``; None when either is None, or when the base is 0 and the
+    value is not (a relative difference is undefined); 0 when both are 0 (no difference), as
+    ``engine.post.percent_difference`` defines it."""
+    if value is None or base is None:
         return None
+    if base == 0.0:
+        return 0.0 if value == 0.0 else None
     return 100.0 * (value - base) / abs(base)
 
 

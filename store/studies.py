@@ -174,8 +174,7 @@ def submit_study(
         existing = _study_by_key(session, owner, idempotency_key)
         if existing is not None:
             return _replay(session, existing, content_hash(data))
-    members = [(study.base_name, case.without_study())]
-    members += [(v.name, Case.model_validate(case.variant_data(v.name))) for v in study.variants]
+    members = case.study_members()
     row = StudyRow(
         owner=owner,
         name=case.name,

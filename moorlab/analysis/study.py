@@ -1,36 +1,30 @@
 """Run a study: the base case and each variant, and a comparison table of their statistics.
 
-The table is ``engine.post.compare_variants`` over the aggregated (``seed: all``) statistics of
-the study's channels: per channel and statistic, each variant's value and its % difference from
-the base. The result is one :class:`AnalysisResult` of kind ``study``: the base's series and
+The table is :func:`moorlab.compare.comparison_rows` (the comparison ``/v1/studies`` answers too)
+over the aggregated (``seed: all``) statistics of the study's channels: per channel and
+statistic, each variant's value and its % difference from the base. The result is one :class:`AnalysisResult` of kind ``study``: the base's series and
 spectra, every variant's statistics rows (each row names its ``variant``), the comparison in the
 summary (``comparison`` rows and a plain-text ``comparison_table``), and each variant's summary.
 """
 
 from __future__ import annotations
 
-import fnmatch
-import math
 from typing import Any
 
-import numpy as np
-
-from engine.post.compare import compare_variants
+from moorlab import compare
 from moorlab.analysis.runner import CancelFn, ProgressFn
 from moorlab.case import Case
-from moorlab.results import AnalysisResult
+from moorlab.results import AnalysisResult, select_channels
 
 
 def run_study(
     case: Case, *, progress: ProgressFn | None = None, should_cancel: CancelFn | None = None
 ) -> AnalysisResult:
-    """Run ``case``'s study (``case.study`` must be set)."""
+    """Run ``case``'s study (``case.study`` must be set): every member of
+    :meth:`Case.study_members`, in order, then the comparison."""
     from moorlab.analysis.runner import run_case
 
-    study = case.study
-    assert study is not None
-    members: list[tuple[str, Case]] = [(study.base_name, case.without_study())]
-    members += [(v.name, Case.model_validate(case.variant_data(v.name))) for v in study.variants]
+    members = case.study_members()
     results: dict[str, AnalysisResult] = {}
     n = len(members)
     for i, (name, member) in enumerate(members):
@@ -43,45 +37,40 @@ def run_study(
     return study_result(case, results)
 
 
-def _num(v: Any) -> float | None:
-    if v is None:
-        return None
-    v = float(v)
-    return v if math.isfinite(v) else None
-
-
 def comparison_rows(case: Case, results: dict[str, AnalysisResult]) -> list[dict[str, Any]]:
-    """Per (channel, statistic): values and % differences from the base, by variant."""
+    """Per (channel, statistic): values and % differences from the base, by variant, from the
+    aggregated (``seed: all``) statistics; the one comparison (:mod:`moorlab.compare`)."""
     study = case.study
     assert study is not None
+    variants = list(results)
     base = results[study.base_name]
     units = {c.name: c.unit for c in base.channels}
-    chans = [n for n in units if any(fnmatch.fnmatchcase(n, p) for p in study.channels)]
-    quantities: dict[str, dict[str, float]] = {}
-    for name, res in results.items():
-        agg = {r["channel"]: r for r in res.statistics if r["seed"] == "all"}
-        values: dict[str, float] = {}
-        for ch in chans:
-            for st in study.statistics:
-                value = agg.get(ch, {}).get(st)
-                values[f"{ch}|{st}"] = np.nan if value is None else float(value)
-        quantities[name] = values
-    table = compare_variants(quantities, base=study.base_name)
-    rows = []
-    for q in table.quantities:
-        ch, stat = q.split("|")
-        rows.append(
-            {
-                "channel": ch,
-                "statistic": stat,
-                "unit": units[ch],
-                "values": {v: _num(table.values[q][v]) for v in table.variants},
-                "difference_pct": {
-                    v: _num(table.difference_pct[q][v]) for v in table.variants if v != table.base
-                },
-            }
+    chans = select_channels(list(units), list(study.channels))
+    aggregated = {
+        name: {r["channel"]: r for r in res.statistics if r["seed"] == "all"}
+        for name, res in results.items()
+    }
+    by_statistic = {
+        st: compare.comparison_rows(
+            {v: {ch: aggregated[v].get(ch, {}).get(st) for ch in chans} for v in variants},
+            variants=variants,
+            channels=chans,
+            units=units,
         )
-    return rows
+        for st in study.statistics
+    }
+    return [
+        {
+            "channel": row.channel,
+            "statistic": st,
+            "unit": row.unit,
+            "values": row.values,
+            "difference_pct": row.difference_pct,
+        }
+        for i in range(len(chans))
+        for st, rows in by_statistic.items()
+        for row in (rows[i],)
+    ]
 
 
 def format_comparison(rows: list[dict[str, Any]], variants: list[str]) -> str:

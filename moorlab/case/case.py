@@ -44,6 +44,19 @@ class Case(CaseModel):
         """This case as the study's base (no study section)."""
         return self.model_copy(update={"study": None})
 
+    def study_members(self) -> list[tuple[str, Case]]:
+        """The study's members in order, the base first: ``(variant name, its case)``, the base
+        without its study section and each variant with its overrides applied. The one
+        expansion of a study, used by ``moorlab run`` and by ``POST /v1/studies``."""
+        if self.study is None:
+            raise ValueError("the case has no study section")
+        members = [(self.study.base_name, self.without_study())]
+        members += [
+            (v.name, type(self).model_validate(self.variant_data(v.name)))
+            for v in self.study.variants
+        ]
+        return members
+
     def variant_data(self, name: str) -> dict[str, Any]:
         """The case data of a study variant (the base's with its overrides)."""
         assert self.study is not None

@@ -121,9 +121,9 @@ def test_run_then_compare_json_and_csv(client: TestClient, db_url: str) -> None:
         c for c in stats["base"] if c.startswith("line.1.")
     ]
     assert tensions["rows"][0]["values"]["base"] == stats["base"]["line.1.tension"]["max"]
-    # a static result has standard deviations of 0: no relative difference
+    # a static result has standard deviations of 0 in both: they differ by 0 %
     std = client.get(study["links"]["comparison"], params={"statistic": "std"}).json()
-    assert all(r["difference_pct"] == {"heavier": None} for r in std["rows"])
+    assert all(r["difference_pct"] == {"heavier": 0.0} for r in std["rows"])
     # a finished comparison is cacheable
     etag = client.get(study["links"]["comparison"]).headers["etag"]
     again = client.get(study["links"]["comparison"], headers={"If-None-Match": etag})

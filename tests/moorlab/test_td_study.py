@@ -95,3 +95,47 @@ def test_study_runs_the_variants_and_compares_them() -> None:
     assert rows[("line.1.tension", "mean")]["values"]["base"] == pytest.approx(
         agg["line.1.tension"]
     )
+
+
+def test_one_comparison_for_run_and_service() -> None:
+    """``moorlab run`` and ``/v1/studies`` compare with one function (moorlab.compare): a base
+    of 0 and a value of 0 differ by 0 %, a base of 0 and another value by None (undefined)."""
+    from moorlab import compare
+    from moorlab.analysis import study as study_analysis
+    from moorlab.results import AnalysisResult, ChannelInfo
+
+    def result(values: dict[str, float]) -> AnalysisResult:
+        return AnalysisResult(
+            analysis="static",
+            channels=[ChannelInfo(ch, "N", "") for ch in values],
+            statistics=[{"channel": ch, "seed": "all", "mean": v} for ch, v in values.items()],
+            summary={},
+        )
+
+    data = {
+        "name": "zeros",
+        "study": {"channels": ["a", "b", "c"], "statistics": ["mean"], "variants": [{"name": "v"}]},
+    }
+
+    class _Study:
+        base_name = "base"
+        channels = data["study"]["channels"]
+        statistics = data["study"]["statistics"]
+
+    class _Case:
+        study = _Study()
+
+    results = {
+        "base": result({"a": 0.0, "b": 0.0, "c": 2.0}),
+        "v": result({"a": 0.0, "b": 1.0, "c": 3.0}),
+    }
+    rows = study_analysis.comparison_rows(_Case(), results)  # type: ignore[arg-type]
+    pct = {r["channel"]: r["difference_pct"]["v"] for r in rows}
+    assert pct == {"a": 0.0, "b": None, "c": 50.0}
+    service = compare.comparison_rows(
+        {n: {r["channel"]: r["mean"] for r in res.statistics} for n, res in results.items()},
+        variants=["base", "v"],
+        channels=["a", "b", "c"],
+        units={},
+    )
+    assert {r.channel: r.difference_pct["v"] for r in service} == pct

@@ -67,7 +67,8 @@ def test_overall_progress_is_the_clipped_mean() -> None:
 def test_percent_difference() -> None:
     assert percent_difference(110.0, 100.0) == pytest.approx(10.0)
     assert percent_difference(-110.0, -100.0) == pytest.approx(-10.0)  # |base|
-    assert percent_difference(5.0, 0.0) is None and percent_difference(0.0, 0.0) is None
+    assert percent_difference(5.0, 0.0) is None  # undefined
+    assert percent_difference(0.0, 0.0) == 0.0  # no difference (engine.post.percent_difference)
     assert percent_difference(None, 1.0) is None and percent_difference(1.0, None) is None
 
 
