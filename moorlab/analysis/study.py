@@ -1,10 +1,11 @@
 """Run a study: the base case and each variant, and a comparison table of their statistics.
 
-The table is :func:`moorlab.compare.comparison_rows` (the comparison ``/v1/studies`` answers too)
-over the aggregated (``seed: all``) statistics of the study's channels: per channel and
-statistic, each variant's value and its % difference from the base. The result is one :class:`AnalysisResult` of kind ``study``: the base's series and
-spectra, every variant's statistics rows (each row names its ``variant``), the comparison in the
-summary (``comparison`` rows and a plain-text ``comparison_table``), and each variant's summary.
+The table is :func:`moorlab.compare.comparison_rows` (the comparison ``/v1/studies`` answers
+too) over the aggregated (``seed: all``) statistics of the study's channels: per channel and
+statistic, each variant's value and its % difference from the base. The result is one
+:class:`AnalysisResult` of kind ``study``: the base's series and spectra, every variant's
+statistics rows (each row names its ``variant``), the comparison in the summary (``comparison``
+rows and a plain-text ``comparison_table``), and each variant's summary.
 """
 
 from __future__ import annotations
