@@ -54,9 +54,11 @@ def available_plots(meta: Mapping[str, Any], *, has_plan: bool) -> list[dict[str
                 if key == "spectra"
                 else ("timeseries" if block["name"] == TIME_BLOCK else "curves")
             )
+            # a spectra block named after its series ("spectra.time") keeps its name
+            name = block["name"] if block["name"].startswith(f"{prefix}.") else None
             plots.append(
                 {
-                    "name": f"{prefix}.{block['name']}",
+                    "name": name or f"{prefix}.{block['name']}",
                     "kind": kind,
                     "title": block_title(key, block),
                     "block": block["name"],

@@ -13,8 +13,9 @@ from typing import Any
 
 import numpy as np
 
+from engine.mooring.system import mooring_loads
 from engine.solver import SimulationCancelled, SimulationSettings, simulate
-from moorlab.analysis.common import Report
+from moorlab.analysis.common import Report, lines_summary
 from moorlab.analysis.post import add_tension_design_check, time_spectra, time_statistics
 from moorlab.analysis.runner import AnalysisCancelled, CancelFn
 from moorlab.analysis.td_problem import assemble, matrix_json, position_json, time_block
@@ -74,6 +75,10 @@ def run(case: Case, report: Report, should_cancel: CancelFn | None = None) -> An
             f"{a.ramp_s:g} s: the statistics include the start-up"
         )
     summary["spectra"] = {spectra.name: spectra_meta}
+    # anchors and lines at rest: the pages' plan view, with the vessel's track over it
+    summary["lines"] = lines_summary(
+        case, asm.resolved, mooring_loads(asm.resolved.system, np.asarray(asm.rest, float))
+    )
     summary["wall_time_s"] = {"simulation": t_sim, "total": time.perf_counter() - t0}
     return AnalysisResult(
         analysis="time_domain",

@@ -430,10 +430,10 @@ def test_a_single_seed_time_domain_job_draws_spectra_and_fits_its_tables(
     page.set_viewport_size(LAPTOP_1280)
     page.goto(f"{service['base']}/jobs/{service['single']}")
     # the spectra start at 0 Hz, which a log axis cannot show: the curves are drawn all the same
-    assert_curves_drawn(page, "spectra.spectra.time")
+    assert_curves_drawn(page, "spectra.time")
     assert_curves_drawn(page, "series.time")
     shown = page.eval_on_selector(
-        'figure[data-plot="spectra.spectra.time"] .chart',
+        'figure[data-plot="spectra.time"] .chart',
         "(el) => ({x0: el.uplot.data[0][0], min: el.uplot.scales.x.min})",
     )
     assert shown["x0"] > 0 and shown["min"] > 0, shown
