@@ -29,6 +29,7 @@ from engine.post.statistics import (
     aggregate_over_seeds,
     record_statistics,
 )
+from engine.post.welch_segment import SegmentChoice, choose_segment
 
 __all__ = [
     "AGGREGATION",
@@ -39,10 +40,12 @@ __all__ = [
     "RecordStatistics",
     "SafetyFactor",
     "SeedAggregate",
+    "SegmentChoice",
     "TensionDesignCheck",
     "WelchSpectrum",
     "aggregate_over_seeds",
     "api_utilisation",
+    "choose_segment",
     "compare_variants",
     "decay_analysis",
     "default_nperseg",

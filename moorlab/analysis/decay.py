@@ -70,7 +70,7 @@ def run(case: Case, report: Report, should_cancel: CancelFn | None = None) -> An
     report(0.9, "decay simulated; analysing")
     block = time_block(case, run_.result, asm.rest)
     stats = time_statistics(block)
-    spectra, meta = time_spectra(block)
+    spectra, meta = time_spectra(block, list(run_.result.natural_periods_s), a.spectra.segment_s)
     d = run_.analysis
     scale = math.degrees(1.0) if yaw else 1.0
     unit = "deg" if yaw else "m"

@@ -8,6 +8,7 @@ The numerics are ``engine.post``'s; this module only arranges them into result r
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -16,6 +17,7 @@ from engine.post.design import tension_design_check
 from engine.post.extremes import gumbel_mpm, rayleigh_mpm
 from engine.post.spectra import welch_spectrum
 from engine.post.statistics import aggregate_over_seeds, record_statistics
+from engine.post.welch_segment import BINS_PER_PEAK, choose_segment
 from moorlab.results import ChannelInfo, SeriesBlock
 
 #: Statistics written per row, in this order (the RecordStatistics fields we report).
@@ -104,15 +106,36 @@ def _gumbel(maxima: np.ndarray) -> dict[int, tuple[float, float | None, float | 
     return out
 
 
-def time_spectra(block: SeriesBlock) -> tuple[SeriesBlock, dict[str, Any]]:
+def time_spectra(
+    block: SeriesBlock,
+    natural_periods_s: Sequence[float | None] = (),
+    segment_s: float | None = None,
+) -> tuple[SeriesBlock, dict[str, Any]]:
     """One-sided Welch PSD of every channel of a time block, per seed (block ``spectra.time``).
 
-    The abscissa is frequency in Hz; each channel's PSD unit is ``(unit)^2/Hz``. The Welch
-    settings (window, segment length, overlap, resolution) are returned as metadata.
+    The abscissa is frequency in Hz; each channel's PSD unit is ``(unit)^2/Hz``. The segment is
+    ``segment_s`` when given (``analysis.spectra.segment_s``), else
+    :func:`engine.post.welch_segment.choose_segment` from the record and the lowest natural
+    frequency ``1 / max(natural_periods_s)`` (finite periods only). The Welch settings (window,
+    segment length, overlap, resolution, averages) and the reason for the segment are returned
+    as metadata.
     """
     t = block.axis_values
     dt = float(t[1] - t[0])
-    spec = welch_spectrum(block.values, dt, axis=-1, units=[c.unit for c in block.channels])
+    n = int(t.shape[0])
+    finite = [float(p) for p in natural_periods_s if p is not None and math.isfinite(p) and p > 0]
+    f_low = 1.0 / max(finite) if finite else None
+    choice = choose_segment(n, dt, f_low)
+    if segment_s is None:
+        nperseg, source, reason = choice.nperseg, "default", choice.reason
+        if choice.resolved is False:
+            reason += "; analysis.spectra.segment_s sets the segment"
+    else:
+        nperseg = min(n, max(16, int(round(segment_s / dt))))
+        source, reason = "given", "analysis.spectra.segment_s"
+    spec = welch_spectrum(
+        block.values, dt, axis=-1, nperseg=nperseg, units=[c.unit for c in block.channels]
+    )
     channels = [
         ChannelInfo(c.name, f"({c.unit})^2/Hz", f"Power spectral density of {c.name}")
         for c in block.channels
@@ -132,6 +155,14 @@ def time_spectra(block: SeriesBlock) -> tuple[SeriesBlock, dict[str, Any]]:
         "n_segments": spec.n_segments,
         "resolution_hz": spec.resolution_hz,
         "dt_s": spec.dt,
+        "segment_s": spec.nperseg * spec.dt,
+        "segment_source": source,
+        "segment_reason": reason,
+        "lowest_natural_frequency_hz": f_low,
+        "target_resolution_hz": choice.target_resolution_hz,
+        "resolves_lowest_natural_frequency": None
+        if f_low is None
+        else bool(spec.resolution_hz <= f_low / BINS_PER_PEAK * (1 + 1e-12)),
     }
     return out, meta
 

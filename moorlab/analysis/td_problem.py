@@ -84,7 +84,11 @@ def assemble(
     problem = TimeDomainProblem(
         inertia=td.inertia(case, db, notes),
         n_batch=len(seeds),
-        mooring=MooringModel(system=resolved.system),
+        mooring=MooringModel(
+            system=resolved.system,
+            span_margin_m=case.mooring.span_margin_m,
+            table_rtol=case.mooring.table_rtol,
+        ),
         current=td.current_model(case, with_current=with_current),
         wind=td.wind_model(case, seeds) if with_wind else None,
         waves=waves,

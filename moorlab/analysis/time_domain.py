@@ -64,7 +64,7 @@ def run(case: Case, report: Report, should_cancel: CancelFn | None = None) -> An
             for name, mbl in zip(asm.resolved.names, asm.resolved.mbl_n, strict=True)
         },
     )
-    spectra, spectra_meta = time_spectra(block)
+    spectra, spectra_meta = time_spectra(block, list(result.natural_periods_s), a.spectra.segment_s)
     report(0.97, "statistics and spectra done")
     summary = td_summary(case, asm, result, settings)
     summary["warnings"] += strength_warnings(asm, result)

@@ -9,6 +9,13 @@ from pydantic import Field, model_validator
 from moorlab.case.base import CaseModel
 from moorlab.case.hydro_analysis import HydroAnalysis
 
+#: Largest number of stored values of a time-domain result (seeds x samples x channels).
+MAX_STORED_VALUES = 50_000_000
+#: Largest simulated time (transient + duration), s.
+MAX_SIMULATED_S = 86_400.0
+#: Most RK4 steps when dt_s is given.
+MAX_STEPS = 2_000_000
+
 
 class SteadyLoad(CaseModel):
     """A steady external load on the vessel, earth frame (for example a tug or a design load)."""
@@ -75,6 +82,19 @@ class LineDampingSettings(CaseModel):
     )
 
 
+class SpectraSettings(CaseModel):
+    """Welch spectra of the time series (``spectra.time``)."""
+
+    segment_s: float | None = Field(
+        None,
+        gt=0,
+        le=MAX_SIMULATED_S,
+        description="Welch segment length, s (resolution 1/segment_s; default: 4 bins below the "
+        "lowest natural frequency, capped so the record still averages 8 segments; see "
+        "engine.post.welch_segment.choose_segment)",
+    )
+
+
 class DecayAnalysis(CaseModel):
     """Free decay: release from an initial offset; natural period and damping by log decrement.
 
@@ -102,6 +122,7 @@ class DecayAnalysis(CaseModel):
     include_wind: bool = Field(False, description="Decay in the environment's steady wind")
     line_damping: bool = Field(True, description="Huse line damping on")
     line_damping_settings: LineDampingSettings = Field(default_factory=LineDampingSettings)
+    spectra: SpectraSettings = Field(default_factory=SpectraSettings)
 
     @model_validator(mode="after")
     def _offset(self) -> DecayAnalysis:
@@ -112,15 +133,12 @@ class DecayAnalysis(CaseModel):
                 f"initial_offset {self.initial_offset:g} {unit} must be non-zero and at most "
                 f"{limit:g} {unit} in size for a {self.dof} decay"
             )
+        seg = self.spectra.segment_s
+        if seg is not None and seg > self.duration_s:
+            raise ValueError(
+                f"spectra.segment_s {seg:g} s is longer than duration_s {self.duration_s:g} s"
+            )
         return self
-
-
-#: Largest number of stored values of a time-domain result (seeds x samples x channels).
-MAX_STORED_VALUES = 50_000_000
-#: Largest simulated time (transient + duration), s.
-MAX_SIMULATED_S = 86_400.0
-#: Most RK4 steps when dt_s is given.
-MAX_STEPS = 2_000_000
 
 
 class TimeDomainAnalysis(CaseModel):
@@ -173,6 +191,7 @@ class TimeDomainAnalysis(CaseModel):
     )
     line_damping: bool = Field(True, description="Huse mooring line damping on")
     line_damping_settings: LineDampingSettings = Field(default_factory=LineDampingSettings)
+    spectra: SpectraSettings = Field(default_factory=SpectraSettings)
 
     @model_validator(mode="after")
     def _bounds(self) -> TimeDomainAnalysis:
@@ -195,6 +214,12 @@ class TimeDomainAnalysis(CaseModel):
                 )
         if len(set(self.seeds)) != len(self.seeds):
             raise ValueError("seeds must be distinct (a repeated seed repeats its realisation)")
+        seg = self.spectra.segment_s
+        if seg is not None and not 16 * self.output_interval_s <= seg <= self.duration_s:
+            raise ValueError(
+                f"spectra.segment_s {seg:g} s must lie between 16 output intervals "
+                f"({16 * self.output_interval_s:g} s) and duration_s {self.duration_s:g} s"
+            )
         lo, hi = self.wave_omega_min_rad_s, self.wave_omega_max_rad_s
         if lo is not None and hi is not None and hi <= lo:
             raise ValueError(f"wave_omega_max_rad_s {hi:g} must exceed wave_omega_min_rad_s {lo:g}")

@@ -129,6 +129,20 @@ class Mooring(CaseModel):
     """The mooring system: a spread of catenary lines."""
 
     lines: list[Line] = Field(min_length=1, max_length=64)
+    span_margin_m: float | None = Field(
+        None,
+        gt=0,
+        le=20_000,
+        description="Time domain: the line tension tables of the simulation loop cover each "
+        "line's reference span +- this, m (default 0.3 x water depth); spans beyond are "
+        "extrapolated linearly and reported in the result's warnings",
+    )
+    table_rtol: float = Field(
+        1e-4,
+        gt=0,
+        le=1e-2,
+        description="Time domain: interpolation tolerance of the line tension tables, relative",
+    )
 
     @model_validator(mode="after")
     def _unique_names(self) -> Mooring:

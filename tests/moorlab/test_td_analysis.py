@@ -165,3 +165,67 @@ def test_wave_elevation_channel_has_the_sea_state_variance() -> None:
     # long records in validation/closed_forms.yaml).
     assert eta.std() == pytest.approx(hs / 4.0, rel=0.3)
     assert abs(eta.mean()) < 0.2
+
+
+def test_spectra_segment_is_chosen_from_the_natural_periods(result) -> None:  # type: ignore[no-untyped-def]
+    meta = result.summary["spectra"]["spectra.time"]
+    f_low = 1.0 / max(result.summary["natural_periods_s"])
+    assert 0.003 <= f_low <= 0.011  # the FPSO's slow-drift natural frequencies
+    assert meta["segment_source"] == "default"
+    assert meta["lowest_natural_frequency_hz"] == pytest.approx(f_low)
+    assert meta["segment_s"] == pytest.approx(meta["nperseg"] * 0.5)
+    assert meta["n_segments"] >= 8
+    # 200 s cannot resolve a 300 s period: the record is the limit, and the result says so
+    assert meta["resolves_lowest_natural_frequency"] is False
+    assert "limited by the record" in meta["segment_reason"]
+    assert "analysis.spectra.segment_s" in meta["segment_reason"]
+    freqs = result.spectra[0].axis_values
+    assert freqs[1] == pytest.approx(meta["resolution_hz"])
+
+
+def test_the_full_test342_record_resolves_its_slow_drift_peaks(result) -> None:  # type: ignore[no-untyped-def]
+    from engine.post.welch_segment import choose_segment
+
+    data = yaml.safe_load(TEST342.read_text())["analysis"]
+    n = int(data["duration_s"] / data.get("output_interval_s", 0.5)) + 1
+    periods = result.summary["natural_periods_s"]  # the same case, shorter: the same periods
+    c = choose_segment(n, 0.5, 1.0 / max(periods))
+    assert c.resolved and c.resolution_hz <= min(1.0 / p for p in periods) / 4
+    assert c.n_segments >= 8
+
+
+def test_spectra_segment_can_be_given() -> None:
+    r = run_case(short_case(seeds=[1], n_wave_components=20, spectra={"segment_s": 50.0}))
+    meta = r.summary["spectra"]["spectra.time"]
+    assert meta["segment_source"] == "given" and meta["nperseg"] == 100
+    assert meta["resolution_hz"] == pytest.approx(0.02)
+    with pytest.raises(ValueError, match="spectra.segment_s 500 s"):
+        short_case(spectra={"segment_s": 500.0})
+
+
+def test_the_mooring_settings_the_warnings_advise_are_case_fields() -> None:
+    import re
+
+    from moorlab.analysis.td_problem import assemble
+    from moorlab.case.mooring import Mooring
+
+    advised = set()
+    for mod in ("simulate.py", "wave_frequency.py"):
+        text = (ROOT / "engine" / "solver" / mod).read_text()
+        advised |= set(re.findall(r"(?:loosen|raise|lower|set) mooring\.([a-z_]+)", text))
+    assert {"span_margin_m", "table_rtol"} <= advised
+    assert advised <= set(Mooring.model_fields)
+    data = yaml.safe_load(TEST342.read_text())
+    data["mooring"].update(span_margin_m=120.0, table_rtol=2e-4)
+    case = Case.model_validate(data)
+    a = case.analysis
+    asm = assemble(
+        case,
+        seeds=[1],
+        duration_s=100.0,
+        with_waves=False,
+        line_damping=False,
+        line_settings=a.line_damping_settings,  # type: ignore[union-attr]
+        ramp=False,
+    )
+    assert asm.problem.mooring.span_margin_m == 120.0 and asm.problem.mooring.table_rtol == 2e-4
