@@ -8,7 +8,7 @@ from pydantic import Field, ValidationError, model_validator
 
 from moorlab.case.analysis import Analysis, StaticAnalysis
 from moorlab.case.base import CaseModel, field_errors
-from moorlab.case.checks import analysis_needs, environment_models
+from moorlab.case.checks import analysis_needs, anchor_reach, environment_models
 from moorlab.case.environment import Environment
 from moorlab.case.mooring import Mooring
 from moorlab.case.outputs import Outputs
@@ -93,6 +93,8 @@ class Case(CaseModel):
                         f"from the seabed to the fairlead (water depth {depth:g} m)",
                     )
                 )
+        if not problems:
+            problems += anchor_reach(self)
         problems += environment_models(self)
         problems += analysis_needs(self)
         if not problems and self.study is not None:

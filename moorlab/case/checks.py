@@ -7,9 +7,13 @@ at once. Kept apart from the model so that ``case.py`` stays about geometry.
 from __future__ import annotations
 
 import fnmatch
+import math
 from typing import TYPE_CHECKING
 
+from engine.errors import EngineInputError
+from engine.mooring.materials import material
 from moorlab.case.analysis import MAX_STORED_VALUES, TimeDomainAnalysis
+from moorlab.case.mooring import AnchorPosition
 from moorlab.hydro_data import database_info
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -166,6 +170,77 @@ def analysis_needs(case: Case) -> Problems:
                 f"{len(a.seeds)} seeds x {a.n_samples:,} samples x {n_ch} channels = "
                 f"{n_values:,} values exceeds the {MAX_STORED_VALUES:,} limit: fewer seeds or "
                 "channels (outputs.channels), a shorter duration or a longer output_interval_s",
+            )
+        )
+    return problems
+
+
+#: Strain of a line pulled straight beyond which it is reported when no segment has an MBL.
+MAX_STRAIGHT_STRAIN = 0.1
+
+
+def _straight_pull(segments: list, rho_w: float, g: float) -> tuple[float, float]:  # type: ignore[type-arg]
+    """(compliance sum L_i/EA_i in m/N, the smallest known MBL in N, nan if none) of a line."""
+    compliance, mbls = 0.0, []
+    for seg in segments:
+        m = seg.material
+        if m.kind == "custom":
+            ea, mbl = m.ea_n, m.mbl_n
+        else:
+            try:
+                props = material(m.kind, m.diameter_m, grade=m.grade, rho_w=rho_w, g=g)
+            except EngineInputError:
+                return math.nan, math.nan  # reported by the material's own check
+            ea, mbl = props.ea, props.mbl
+        compliance += seg.length_m / ea
+        if mbl is not None:
+            mbls.append(mbl)
+    return compliance, (min(mbls) if mbls else math.nan)
+
+
+def anchor_reach(case: Case) -> Problems:
+    """Lines anchored by position that cannot reach their anchor with the vessel at the origin.
+
+    A line of length L pulled straight over the chord c > L from anchor to fairlead stretches
+    by c - L, so its tension is at least ``(c - L) / sum(L_i / EA_i)`` (the elastic stretch of
+    the segments in series; its weight only adds to the fairlead tension). The line is reported
+    when that lower bound exceeds the smallest MBL of its segments (or the stretch exceeds
+    ``MAX_STRAIGHT_STRAIN`` when no MBL is known): the analysis could only find it overloaded.
+    """
+    env = case.environment
+    depth = env.water_depth_m
+    problems: Problems = []
+    for i, line in enumerate(case.mooring.lines):
+        a, f = line.anchor, line.fairlead
+        if not isinstance(a, AnchorPosition):
+            continue
+        span = math.hypot(a.x_m - f.x_m, a.y_m - f.y_m)
+        chord = math.hypot(span, depth + f.z_m)
+        length = line.length_m
+        if chord <= length:
+            continue
+        compliance, mbl = _straight_pull(
+            list(line.segments), env.water_density_kg_m3, env.gravity_m_s2
+        )
+        if not math.isfinite(compliance):
+            continue
+        tension = (chord - length) / compliance
+        strain = chord / length - 1.0
+        too_far = tension > mbl if math.isfinite(mbl) else strain > MAX_STRAIGHT_STRAIN
+        if not too_far:
+            continue
+        load = (
+            f"carry at least {tension / 1e3:,.0f} kN per leg, more than its MBL {mbl / 1e3:,.0f} kN"
+            if math.isfinite(mbl)
+            else f"stretch {strain:.1%}"
+        )
+        problems.append(
+            (
+                f"mooring.lines.{i}.segments",
+                f"line {line.name}: the line is {length:g} m long, but its anchor is "
+                f"{span:.1f} m from the fairlead horizontally ({chord:.1f} m in a straight "
+                f"line, water depth {depth:g} m) with the vessel at the origin: pulled straight "
+                f"it would {load}; lengthen the line or move the anchor closer",
             )
         )
     return problems

@@ -11,6 +11,7 @@ from pydantic import ValidationError
 
 from moorlab.case.base import FIELD_ERRORS
 from moorlab.case.case import Case
+from moorlab.case.hints import hint
 
 
 class CaseFileError(ValueError):
@@ -45,7 +46,12 @@ def case_json_schema() -> dict[str, Any]:
 
 
 def format_validation_error(exc: ValidationError) -> list[dict[str, str]]:
-    """Flatten a pydantic error into ``{"field": "mooring.lines.2.segments", "reason": ...}``."""
+    """Flatten a pydantic error into ``{"field": "mooring.lines.2.segments", "reason": ...}``.
+
+    Errors of a :class:`Case` get the hints of :mod:`moorlab.case.hints` appended (a misspelt
+    key's likely field, a value's likely unit).
+    """
+    root = Case if exc.title == Case.__name__ else None
     out = []
     for err in exc.errors(include_url=False):
         loc = ".".join(str(p) for p in err["loc"])
@@ -57,5 +63,8 @@ def format_validation_error(exc: ValidationError) -> list[dict[str, str]]:
         msg = err["msg"]
         if msg.startswith("Value error, "):
             msg = msg[len("Value error, ") :]
+        extra = hint(root, dict(err)) if root is not None else None
+        if extra:
+            msg = f"{msg}: {extra}"
         out.append({"field": loc, "reason": msg})
     return out

@@ -162,3 +162,14 @@ def test_oversized_body_is_413(db_url: str) -> None:
 
         r = c.post("/v1/cases", content=chunks(), headers={"content-type": "application/json"})
         assert_problem(r, 413)
+
+
+def test_messages_carry_the_model_hints(client: TestClient) -> None:
+    case = fpso_case()
+    case["vesel"] = case.pop("vessel")
+    case["mooring"]["lines"][0]["segments"][0]["material"]["diameter_m"] = 160
+    body = assert_problem(client.post("/v1/cases", json=case), 422)
+    reasons = {e["field"]: e["reason"] for e in body["errors"]}
+    assert reasons["vesel"] == "Extra inputs are not permitted: did you mean `vessel`?"
+    (d,) = [r for f, r in reasons.items() if f.endswith("diameter_m")]
+    assert d.endswith("160 m: did you give mm? the field is in metres")
