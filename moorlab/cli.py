@@ -1,4 +1,4 @@
-"""The ``moorlab`` command: serve, worker, run, submit, validate, demo.
+"""The ``moorlab`` command: serve, worker, check, run, submit, validate, demo.
 
 ``--database URL`` (or ``MOORLAB_DATABASE_URL``) selects the database everywhere; the default is
 a SQLite file ``moorlab.db`` in the working directory.
@@ -13,9 +13,10 @@ import sys
 from pathlib import Path
 from typing import TextIO
 
+from moorlab import exit_codes
 from moorlab.settings import Settings
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = exit_codes.OK, exit_codes.FAILED, exit_codes.BAD_INPUT
 
 
 def _database_option(p: argparse.ArgumentParser) -> None:
@@ -31,7 +32,9 @@ def _database_option(p: argparse.ArgumentParser) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="moorlab", description="Mooring analyses as a service, or in-process."
+        prog="moorlab",
+        description="Mooring analyses as a service, or in-process.",
+        epilog=exit_codes.HELP,
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -53,7 +56,16 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("worker", help="run one worker process (claims and runs queued jobs)")
     _database_option(p)
 
-    p = sub.add_parser("run", help="run a case file in-process and write its results")
+    p = sub.add_parser(
+        "check",
+        help="validate a case file only (exit 0 valid, 2 with every field error)",
+        epilog=exit_codes.HELP,
+    )
+    p.add_argument("case", type=Path, help="case file (.yaml, .yml or .json)")
+
+    p = sub.add_parser(
+        "run", help="run a case file in-process and write its results", epilog=exit_codes.HELP
+    )
     p.add_argument("case", type=Path, help="case file (.yaml, .yml or .json)")
     p.add_argument(
         "--out",
@@ -63,7 +75,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="results folder (default: <case name>-results in the working directory)",
     )
 
-    p = sub.add_parser("submit", help="submit a case file to a running service and wait")
+    p = sub.add_parser(
+        "submit",
+        help="submit a case file to a running service and wait",
+        epilog=exit_codes.HELP,
+    )
     p.add_argument("case", type=Path, help="case file (.yaml, .yml or .json)")
     p.add_argument(
         "--url", default="http://127.0.0.1:8000", help="service URL (default %(default)s)"
@@ -72,7 +88,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     from moorlab.validate.cli import add_arguments as add_validate_arguments
 
-    p = sub.add_parser("validate", help="run a validation suite in-process or against a service")
+    p = sub.add_parser(
+        "validate",
+        help="run a validation suite in-process or against a service",
+        epilog=exit_codes.HELP,
+    )
     add_validate_arguments(p)
 
     p = sub.add_parser("demo", help="start the service, run the bundled FPSO example, print it")
@@ -127,6 +147,23 @@ def load_case_file(path: Path, err: TextIO) -> tuple[object | None, dict | None]
     except (CaseFileError, ValidationError) as exc:
         print_case_errors(path, exc, data, err)
         return None, None
+
+
+def cmd_check(case_path: Path, out: TextIO, err: TextIO) -> int:
+    """Validate only: a one-line description of a valid case, else every field error."""
+    case, _ = load_case_file(case_path, err)
+    if case is None:
+        return EXIT_BAD_INPUT
+    from moorlab.case import Case
+
+    assert isinstance(case, Case)
+    lines = case.mooring.lines
+    kind = "study" if case.study is not None else case.analysis.kind
+    out.write(
+        f"{case_path}: a valid {kind} case, {case.name!r}: {len(lines)} line"
+        f"{'s' * (len(lines) != 1)} in {case.environment.water_depth_m:g} m of water\n"
+    )
+    return EXIT_OK
 
 
 def cmd_run(case_path: Path, out_dir: Path | None, out: TextIO, err: TextIO) -> int:
@@ -191,6 +228,8 @@ def main(argv: list[str] | None = None) -> int:
         )
     if args.command == "worker":
         return cli_serve.worker(database_url=database_url(args.database))
+    if args.command == "check":
+        return cmd_check(args.case, sys.stdout, sys.stderr)
     if args.command == "run":
         return cmd_run(args.case, args.out, sys.stdout, sys.stderr)
     if args.command == "submit":

@@ -9,6 +9,7 @@ from typing import Any, TextIO
 
 import httpx
 
+from moorlab import exit_codes
 from moorlab.cli_format import results_report, statistics_table
 
 FINISHED = ("succeeded", "failed", "cancelled")
@@ -17,10 +18,18 @@ FINISHED = ("succeeded", "failed", "cancelled")
 class ServiceError(Exception):
     """The service answered a problem (or could not be reached); the message says which."""
 
-    def __init__(self, message: str, *, status: int | None = None, errors: list[Any] | None = None):
+    def __init__(
+        self,
+        message: str,
+        *,
+        status: int | None = None,
+        errors: list[Any] | None = None,
+        unreachable: bool = False,
+    ):
         super().__init__(message)
         self.status = status
         self.errors = errors or []
+        self.unreachable = unreachable
 
 
 def _problem(r: httpx.Response) -> ServiceError:
@@ -52,7 +61,9 @@ def submit(client: httpx.Client, case: dict[str, Any]) -> dict[str, Any]:
             r = client.post("/v1/jobs", json={"case": case}, headers={"Idempotency-Key": key})
         except httpx.TransportError as exc:
             if attempt == 2:
-                raise ServiceError(f"cannot reach {client.base_url}: {exc}") from exc
+                raise ServiceError(
+                    f"cannot reach {client.base_url}: {exc}", unreachable=True
+                ) from exc
             time.sleep(1.0)
             continue
         if r.status_code != 202:
@@ -128,15 +139,20 @@ def submit_and_follow(
                     f"error: job {job['id']} {job['state']}: "
                     f"{error.get('message', 'no message')} ({error.get('kind', '-')})\n"
                 )
-                return 1, job
+                return exit_codes.FAILED, job
             meta, rows = fetch_results(client, job["id"])
         except ServiceError as exc:
             err.write(f"error: {exc}\n")
             for e in exc.errors:
                 err.write(f"  {e.get('field')}: {e.get('reason')}\n")
-            return (2 if exc.status == 422 else 1), None
+            if exc.unreachable:
+                return exit_codes.UNREACHABLE, None
+            return (exit_codes.BAD_INPUT if exc.status == 422 else exit_codes.FAILED), None
+        except httpx.TransportError as exc:
+            err.write(f"\nerror: cannot reach {base_url}: {exc}\n")
+            return exit_codes.UNREACHABLE, None
         except httpx.HTTPError as exc:
-            err.write(f"error: cannot reach {base_url}: {exc}\n")
-            return 1, None
+            err.write(f"\nerror: {base_url}: {exc}\n")
+            return exit_codes.FAILED, None
     print_results(meta, rows, out, statistics=statistics)
-    return 0, job
+    return exit_codes.OK, job

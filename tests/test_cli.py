@@ -135,5 +135,33 @@ def test_submit_bad_case_is_checked_locally(
 
 
 def test_submit_unreachable_service(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert cli.main(["submit", str(EXAMPLE), "--url", "http://127.0.0.1:9"]) == 1
+    assert cli.main(["submit", str(EXAMPLE), "--url", "http://127.0.0.1:9"]) == 3
     assert "cannot reach" in capsys.readouterr().err
+
+
+def test_check_a_valid_case(capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(["check", str(EXAMPLE)]) == 0
+    assert "a valid static case" in capsys.readouterr().out
+
+
+def test_check_prints_every_field_error_with_its_hint(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    case = yaml.safe_load(EXAMPLE.read_text())
+    case["vessel"]["lenght_m"] = case["vessel"].pop("length_m")
+    case["mooring"]["lines"][0]["segments"][0]["material"]["diameter_m"] = 160
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(case))
+    assert cli.main(["check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "(3 problems)" in err  # the misspelt key, the missing length_m and the diameter
+    assert "vessel.lenght_m: Extra inputs are not permitted: did you mean `length_m`?" in err
+    assert "vessel.length_m: Field required" in err
+    assert "160 m: did you give mm? the field is in metres" in err
+
+
+def test_exit_codes_are_in_the_help(capsys: pytest.CaptureFixture[str]) -> None:
+    for command in ("submit", "validate", "check"):
+        with pytest.raises(SystemExit):
+            cli.main([command, "--help"])
+        assert "3 the service cannot be reached" in capsys.readouterr().out.replace("\n", " ")

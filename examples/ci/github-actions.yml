@@ -5,7 +5,7 @@
 # The job installs moorlab, starts the service on loopback (SQLite, one worker per core),
 # submits every case of the suite as a job, compares the results with the expected values and
 # publishes the JUnit report. It fails when any expectation fails (exit 1) or the suite is
-# invalid (exit 2).
+# invalid (exit 2) or the service cannot be reached (exit 3).
 #
 # To validate against a shared moorlab service instead, delete the "Start" step, set MOORLAB_URL
 # to its address and store its API token as the repository secret MOORLAB_TOKEN.

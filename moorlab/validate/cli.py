@@ -1,4 +1,6 @@
-"""``moorlab validate SUITE``: run a validation suite and report (exit 0 pass, 1 fail, 2 invalid).
+"""``moorlab validate SUITE``: run a validation suite and report.
+
+Exit 0 all pass, 1 any fail, 2 invalid suite, 3 service unreachable (:mod:`moorlab.exit_codes`).
 
 The ``moorlab`` command adds the sub-command with :func:`add_arguments` and calls :func:`main`.
 """
@@ -12,6 +14,7 @@ import time
 from pathlib import Path
 from typing import TextIO
 
+from moorlab import exit_codes
 from moorlab.validate.backends import (
     Backend,
     InProcessBackend,
@@ -25,7 +28,8 @@ from moorlab.validate.report import report_json, report_table, write_json
 from moorlab.validate.runner import CaseOutcome, print_progress, run_suites
 from moorlab.validate.suite import LoadedCase, SuiteError, load_baseline, load_suites
 
-EXIT_PASSED, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
+EXIT_PASSED, EXIT_FAILED, EXIT_INVALID = exit_codes.OK, exit_codes.FAILED, exit_codes.BAD_INPUT
+EXIT_UNREACHABLE = exit_codes.UNREACHABLE
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -96,7 +100,7 @@ def main(args: argparse.Namespace, out: TextIO = sys.stdout, err: TextIO = sys.s
             service.check_reachable()
         except ServiceUnreachable as exc:
             err.write(f"error: {exc}\n")
-            return EXIT_INVALID
+            return EXIT_UNREACHABLE
         backend = service
     else:
         backend = InProcessBackend()

@@ -66,12 +66,16 @@ def test_invalid_suite_exit_2_lists_every_problem(suite_dir: Path) -> None:
     assert "cases.0.expect.1: range [3, 1] must be finite with lo <= hi" in err
 
 
-def test_unreachable_service_exit_2(suite_dir: Path) -> None:
+def test_unreachable_service_exit_3_as_submit(suite_dir: Path) -> None:
+    from moorlab import cli
     from moorlab.cli_serve import free_port
 
     path = write_suite(suite_dir, spread4_suite(PASSING))
-    code, _, err = run(str(path), "--url", f"http://127.0.0.1:{free_port()}")
-    assert code == 2 and "cannot reach the service" in err
+    url = f"http://127.0.0.1:{free_port()}"
+    code, _, err = run(str(path), "--url", url)
+    assert code == 3 and "cannot reach the service" in err
+    case = Path(__file__).resolve().parents[2] / "examples" / "fpso_dicas_static.yaml"
+    assert cli.main(["submit", str(case), "--url", url]) == code
 
 
 def test_disabled_suite_reports_skipped_and_passes(suite_dir: Path) -> None:
