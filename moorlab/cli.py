@@ -169,7 +169,7 @@ def cmd_check(case_path: Path, out: TextIO, err: TextIO) -> int:
 def cmd_run(case_path: Path, out_dir: Path | None, out: TextIO, err: TextIO) -> int:
     from engine.errors import EngineError
     from moorlab.analysis import run_case
-    from moorlab.cli_format import results_report, statistics_table
+    from moorlab.cli_headlines import result_text
     from moorlab.export import write_result_dir
 
     case, _ = load_case_file(case_path, err)
@@ -188,9 +188,7 @@ def cmd_run(case_path: Path, out_dir: Path | None, out: TextIO, err: TextIO) -> 
     err.write("\n")
     target = out_dir or Path(f"{case_path.stem}-results")
     written = write_result_dir(result, case, target)
-    report = results_report(result.summary)
-    out.write(f"{result.analysis} analysis\n" + (report + "\n\n" if report else ""))
-    out.write("statistics\n" + statistics_table(result.statistics) + "\n\n")
+    out.write(result_text(result.analysis, result.summary, result.statistics) + "\n")
     out.write(f"wrote {len(written)} files to {target}\n")
     return EXIT_OK
 

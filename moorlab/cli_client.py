@@ -10,7 +10,7 @@ from typing import Any, TextIO
 import httpx
 
 from moorlab import exit_codes
-from moorlab.cli_format import results_report, statistics_table
+from moorlab.cli_headlines import result_text
 
 FINISHED = ("succeeded", "failed", "cancelled")
 
@@ -112,10 +112,10 @@ def fetch_results(client: httpx.Client, job_id: str) -> tuple[dict[str, Any], li
 def print_results(
     meta: dict[str, Any], rows: list[dict[str, Any]], out: TextIO, *, statistics: bool = True
 ) -> None:
-    report = results_report(meta.get("summary", {}))
-    out.write(f"\n{meta.get('analysis', '')} analysis\n" + (report + "\n" if report else ""))
-    if statistics or not report:
-        out.write("\nstatistics\n" + statistics_table(rows) + "\n")
+    text = result_text(
+        str(meta.get("analysis", "")), meta.get("summary", {}), rows, statistics=statistics
+    )
+    out.write("\n" + text)
 
 
 def submit_and_follow(

@@ -32,8 +32,8 @@ class TimeDomainResult:
         ``force.<term>.x|y|n`` body-frame force components (see :mod:`engine.solver.forces`).
         Angles in rad.
     dt_s : the RK4 step used, s.
-    natural_periods_s : (3,) undamped LF natural periods at the reference position (ascending
-        frequency order, inf for a direction without restoring).
+    natural_periods_s : (3,) undamped LF natural periods at the reference position (descending
+        frequency order: shortest period first; inf for a direction without restoring).
     line_damping_matrix : (n_batch, 3, 3) body frame, N s/m ... (zeros when off).
     warnings : what the caller should show (e.g. spans beyond the loop tables).
     """

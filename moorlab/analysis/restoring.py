@@ -28,6 +28,28 @@ def block_name(direction_deg: float) -> str:
     return f"restoring.dir{direction_deg % 360.0:g}"
 
 
+#: Fractions of the curve's offset range summarised in ``curves[].points``.
+POINT_FRACTIONS = (0.0, 0.25, 0.5, 0.75, 1.0)
+
+
+def curve_points(curve, offsets: np.ndarray, names: list[str]) -> list[dict[str, object]]:  # type: ignore[no-untyped-def]
+    """The curve at a few offsets (ends, quarters, rest): restoring force or moment and the
+    largest line tension with its line."""
+    out: list[dict[str, object]] = []
+    for f in POINT_FRACTIONS:
+        j = int(round(f * (len(offsets) - 1)))
+        k = int(np.argmax(curve.tension[j]))
+        out.append(
+            {
+                "offset": float(offsets[j]),
+                "restoring": float(curve.restoring[j]),
+                "largest_tension_n": float(curve.tension[j, k]),
+                "largest_tension_line": names[k],
+            }
+        )
+    return out
+
+
 def run(case: Case, report: Report) -> AnalysisResult:
     """Run a restoring analysis of ``case`` (its ``analysis`` is a RestoringAnalysis)."""
     spec = case.analysis
@@ -102,6 +124,7 @@ def run(case: Case, report: Report) -> AnalysisResult:
                 "restoring_at_max_offset": float(curve.restoring[-1]),
                 "restoring_at_min_offset": float(curve.restoring[0]),
                 "restoring_unit": restoring_info.unit,
+                "points": curve_points(curve, offsets, resolved.names),
             }
         )
         report(0.1 + 0.8 * (i + 1) / len(curves), f"curve {name} done")

@@ -103,7 +103,7 @@ def td_summary(case: Case, asm, result, settings: SimulationSettings) -> dict[st
         "ramp_s": settings.ramp_s,
         "natural_periods_s": periods,
         "natural_periods_note": "undamped LF modes at the mean position, mooring stiffness and "
-        "total (rigid + added) inertia, longest first",
+        "total (rigid + added) inertia, shortest first",
         "rest": position_json(asm.rest),
         "static_mean": position_json(asm.mean),
         "simulated_mean": {
