@@ -165,3 +165,18 @@ def test_exit_codes_are_in_the_help(capsys: pytest.CaptureFixture[str]) -> None:
         with pytest.raises(SystemExit):
             cli.main([command, "--help"])
         assert "3 the service cannot be reached" in capsys.readouterr().out.replace("\n", " ")
+
+
+def test_run_overloaded_mooring_names_the_line_as_the_case_does(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    case = yaml.safe_load(EXAMPLE.read_text())
+    for i, ln in enumerate(case["mooring"]["lines"]):
+        ln["name"] = f"leg-{chr(ord('a') + i)}"
+    case["analysis"] = {"kind": "static", "steady_load": {"fx_n": 4.0e7}}
+    path = tmp_path / "over.yaml"
+    path.write_text(yaml.safe_dump(case))
+    assert cli.main(["run", str(path), "--out", str(tmp_path / "res")]) == 1
+    err = capsys.readouterr().err
+    assert "the mooring cannot hold the load" in err, err
+    assert "at equilibrium line leg-d carries" in err and "line index" not in err  # line 4

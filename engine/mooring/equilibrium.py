@@ -123,9 +123,9 @@ def _check_tension(
     if check_mbl and over.any():
         k = int(np.flatnonzero(over)[0])
         raise ConvergenceError(
-            f"the mooring cannot hold the load {load.tolist()} (N, N, N m): at equilibrium line "
-            f"{k} carries {tension[k]:.6g} N per leg, {tension[k] / mbl[k]:.2f} times its MBL "
-            f"{mbl[k]:.6g} N"
+            f"the mooring cannot hold the load {load.tolist()} (N, N, N m): at equilibrium "
+            f"{system.line_label(k)} carries {tension[k]:.6g} N per leg, "
+            f"{tension[k] / mbl[k]:.2f} times its MBL {mbl[k]:.6g} N"
         )
 
 

@@ -230,12 +230,15 @@ class MooringSystem:
         One per fairlead, anchor to fairlead.
     depth : float
         Water depth, m (flat seabed at Z = -depth).
+    names : tuple of str, optional
+        One name per line, used in error messages (default: the zero-based index).
     """
 
     fairleads: FloatArray
     anchors: FloatArray
     lines: tuple[Line, ...]
     depth: float
+    names: tuple[str, ...] | None = None
     lineset: LineSet = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -265,6 +268,12 @@ class MooringSystem:
         for name, value in (("fairleads", fair), ("anchors", anch)):
             value.setflags(write=False)
             object.__setattr__(self, name, value)
+        if self.names is not None:
+            if len(self.names) != n:
+                raise EngineInputError(
+                    f"names must have one entry per line ({n}), got {len(self.names)}"
+                )
+            object.__setattr__(self, "names", tuple(str(x) for x in self.names))
         object.__setattr__(self, "depth", depth)
         object.__setattr__(self, "lines", lines)
         object.__setattr__(self, "lineset", LineSet(lines))
@@ -272,6 +281,10 @@ class MooringSystem:
     @property
     def n_lines(self) -> int:
         return len(self.lines)
+
+    def line_label(self, k: int) -> str:
+        """``line <name>`` of line ``k``, or ``line index <k> (zero-based)`` without names."""
+        return f"line {self.names[k]}" if self.names is not None else f"line index {k} (zero-based)"
 
 
 @dataclass(frozen=True)

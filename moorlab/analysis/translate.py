@@ -142,7 +142,11 @@ def resolve_mooring(case: Case) -> ResolvedMooring:
         )
         anchors[pre] = sol.anchors
     system = MooringSystem(
-        fairleads=fair, anchors=anchors, lines=tuple(specs), depth=env.water_depth_m
+        fairleads=fair,
+        anchors=anchors,
+        lines=tuple(specs),
+        depth=env.water_depth_m,
+        names=tuple(ln.name for ln in case.mooring.lines),
     )
     return ResolvedMooring(
         system=system,

@@ -231,3 +231,14 @@ def test_system_input_errors():
         MooringSystem(fair, np.zeros((2, 2)), (SPEC, SPEC), -5.0)
     with pytest.raises(EngineInputError, match="position"):
         mooring_loads(MooringSystem(fair, np.ones((2, 2)), (SPEC, SPEC), DEPTH), [0.0, 0.0])
+
+
+def test_over_capacity_names_the_line(sym):
+    names = tuple(f"L{i + 1}" for i in range(sym.n_lines))
+    named = MooringSystem(sym.fairleads, sym.anchors, sym.lines, sym.depth, names=names)
+    with pytest.raises(ConvergenceError, match=r"at equilibrium line L\d carries"):
+        solve_equilibrium(named, np.array([1.0e7, 0.0, 0.0]))
+    with pytest.raises(ConvergenceError, match=r"line index \d \(zero-based\) carries"):
+        solve_equilibrium(sym, np.array([1.0e7, 0.0, 0.0]))
+    with pytest.raises(EngineInputError, match="names must have one entry per line"):
+        MooringSystem(sym.fairleads, sym.anchors, sym.lines, sym.depth, names=("a",))
