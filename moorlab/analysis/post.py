@@ -131,8 +131,11 @@ def time_spectra(
         if choice.resolved is False:
             reason += "; analysis.spectra.segment_s sets the segment"
     else:
-        nperseg = min(n, max(16, int(round(segment_s / dt))))
+        wanted = int(round(segment_s / dt))
+        nperseg = min(n, max(16, wanted))
         source, reason = "given", "analysis.spectra.segment_s"
+        if nperseg != wanted:
+            reason += f" ({segment_s:g} s), limited to 16 samples .. the record"
     spec = welch_spectrum(
         block.values, dt, axis=-1, nperseg=nperseg, units=[c.unit for c in block.channels]
     )

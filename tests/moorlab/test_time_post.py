@@ -72,3 +72,17 @@ def test_design_check_columns_on_aggregated_tension_rows() -> None:
     assert agg["utilisation_dnv_uls_cc1"] == pytest.approx(expected)
     assert agg["design_factors_verified"] is False
     assert "mbl" not in rows[0] and "mbl" not in rows[2]
+
+
+def test_spectra_segment_from_the_natural_periods_and_its_override() -> None:
+    block = sine_block(n_seeds=1)  # 3600 s at 0.5 s
+    _, meta = time_spectra(block, [None, 100.0, 40.0])  # the longest finite period counts
+    assert meta["lowest_natural_frequency_hz"] == pytest.approx(0.01)
+    assert meta["nperseg"] == 1024 and meta["resolution_hz"] <= 0.01 / 4
+    assert meta["n_segments"] >= 8 and meta["resolves_lowest_natural_frequency"] is True
+    assert meta["segment_source"] == "default" and "0.01 Hz" in meta["segment_reason"]
+    _, given = time_spectra(block, [100.0], segment_s=256.0)
+    assert given["segment_source"] == "given" and given["nperseg"] == 512
+    assert given["resolves_lowest_natural_frequency"] is False
+    _, clamped = time_spectra(block, [100.0], segment_s=4.0)
+    assert clamped["nperseg"] == 16 and "limited to 16 samples" in clamped["segment_reason"]
