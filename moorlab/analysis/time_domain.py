@@ -65,7 +65,7 @@ def run(case: Case, report: Report, should_cancel: CancelFn | None = None) -> An
             for name, mbl in zip(asm.resolved.names, asm.resolved.mbl_n, strict=True)
         },
     )
-    spectra, spectra_meta = time_spectra(block)
+    spectra, spectra_meta = time_spectra(block, list(result.natural_periods_s), a.spectra.segment_s)
     report(0.97, "statistics and spectra done")
     summary = td_summary(case, asm, result, settings)
     summary["warnings"] += strength_warnings(asm, result)
@@ -108,7 +108,7 @@ def td_summary(case: Case, asm, result, settings: SimulationSettings) -> dict[st
         "ramp_s": settings.ramp_s,
         "natural_periods_s": periods,
         "natural_periods_note": "undamped LF modes at the mean position, mooring stiffness and "
-        "total (rigid + added) inertia, longest first",
+        "total (rigid + added) inertia, shortest first",
         "rest": position_json(asm.rest),
         "static_mean": position_json(asm.mean),
         "simulated_mean": {
