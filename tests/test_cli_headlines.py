@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from moorlab import cli
-from moorlab.cli_client import print_results
+from moorlab.cli.client import print_results
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"

@@ -36,6 +36,6 @@ def test_packaged_examples_match() -> None:
 
 
 def test_demo_reads_the_packaged_example() -> None:
-    from moorlab.cli_serve import EXAMPLE, example_text
+    from moorlab.cli.serve import EXAMPLE, example_text
 
     assert example_text() == (ROOT / "examples" / EXAMPLE).read_text(encoding="utf-8")

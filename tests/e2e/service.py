@@ -10,7 +10,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from moorlab.cli_serve import free_port, wait_ready
+from moorlab.cli.serve import free_port, wait_ready
 
 
 def moorlab_command() -> list[str]:

@@ -16,7 +16,7 @@ import httpx
 import pytest
 import yaml
 
-from moorlab.cli_serve import free_port
+from moorlab.cli.serve import free_port
 from tests.e2e.service import moorlab_command, serving
 
 pytestmark = pytest.mark.e2e

@@ -68,7 +68,7 @@ def test_invalid_suite_exit_2_lists_every_problem(suite_dir: Path) -> None:
 
 def test_unreachable_service_exit_3_as_submit(suite_dir: Path) -> None:
     from moorlab import cli
-    from moorlab.cli_serve import free_port
+    from moorlab.cli.serve import free_port
 
     path = write_suite(suite_dir, spread4_suite(PASSING))
     url = f"http://127.0.0.1:{free_port()}"

@@ -156,7 +156,7 @@ def demo(
     """Start the service with one worker on a temporary SQLite file, run the FPSO example."""
     import yaml
 
-    from moorlab.cli_client import submit_and_follow
+    from moorlab.cli.client import submit_and_follow
 
     host = "127.0.0.1"
     if port is None:

@@ -20,7 +20,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from moorlab.cli_format import results_report, statistics_table, table
+from moorlab.cli.format import results_report, statistics_table, table
 
 #: Display units: the SI unit of a value and (display unit, factor to multiply by).
 DISPLAY_UNITS: dict[str, tuple[str, float]] = {

@@ -10,7 +10,7 @@ from typing import Any, TextIO
 import httpx
 
 from moorlab import exit_codes
-from moorlab.cli_headlines import result_text
+from moorlab.cli.headlines import result_text
 
 FINISHED = ("succeeded", "failed", "cancelled")
 

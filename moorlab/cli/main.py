@@ -169,7 +169,7 @@ def cmd_check(case_path: Path, out: TextIO, err: TextIO) -> int:
 def cmd_run(case_path: Path, out_dir: Path | None, out: TextIO, err: TextIO) -> int:
     from engine.errors import EngineError
     from moorlab.analysis import run_case
-    from moorlab.cli_headlines import result_text
+    from moorlab.cli.headlines import result_text
     from moorlab.export import write_result_dir
 
     case, _ = load_case_file(case_path, err)
@@ -194,7 +194,7 @@ def cmd_run(case_path: Path, out_dir: Path | None, out: TextIO, err: TextIO) -> 
 
 
 def cmd_submit(case_path: Path, url: str, timeout: float | None, out: TextIO, err: TextIO) -> int:
-    from moorlab.cli_client import submit_and_follow
+    from moorlab.cli.client import submit_and_follow
 
     case, data = load_case_file(case_path, err)
     if case is None or data is None:
@@ -212,7 +212,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     logging.getLogger("httpx").setLevel(logging.WARNING)
     logging.getLogger("alembic").setLevel(logging.WARNING)
-    from moorlab import cli_serve
+    from moorlab.cli import serve as cli_serve
 
     if args.command == "serve":
         if args.workers < 0:
@@ -239,7 +239,3 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "demo":
         return cli_serve.demo(port=args.port, keep_running=args.keep_running)
     raise AssertionError(args.command)  # pragma: no cover - argparse rejects others
-
-
-if __name__ == "__main__":
-    sys.exit(main())
