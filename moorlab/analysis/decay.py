@@ -30,10 +30,10 @@ def _num(v: float) -> float | None:
     return v if math.isfinite(v) else None
 
 
-def run(case: Case, report: Report, should_cancel: CancelFn | None = None) -> AnalysisResult:
-    """Run the decay analysis of ``case`` (its ``analysis`` is a DecayAnalysis)."""
-    a = case.analysis
-    assert isinstance(a, DecayAnalysis)
+def run(
+    case: Case, a: DecayAnalysis, report: Report, should_cancel: CancelFn | None = None
+) -> AnalysisResult:
+    """Run the decay analysis ``a`` (``case.analysis``) of ``case``."""
     t0 = time.perf_counter()
     yaw = a.dof == "yaw"
     offset = math.radians(a.initial_offset) if yaw else a.initial_offset

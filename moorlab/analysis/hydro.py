@@ -103,10 +103,8 @@ def heading_label(deg: float) -> str:
     return f"{deg:g}deg"
 
 
-def run(case: Case, report: Report) -> AnalysisResult:
-    """Run a hydro analysis of ``case`` (its ``analysis`` is a HydroAnalysis)."""
-    a = case.analysis
-    assert isinstance(a, HydroAnalysis)
+def run(case: Case, a: HydroAnalysis, report: Report) -> AnalysisResult:
+    """Run the hydro analysis ``a`` (``case.analysis``) of ``case``."""
     env = case.environment
     rho, g = env.water_density_kg_m3, env.gravity_m_s2
     t0 = time.monotonic()

@@ -50,10 +50,8 @@ def curve_points(curve, offsets: np.ndarray, names: list[str]) -> list[dict[str,
     return out
 
 
-def run(case: Case, report: Report) -> AnalysisResult:
-    """Run a restoring analysis of ``case`` (its ``analysis`` is a RestoringAnalysis)."""
-    spec = case.analysis
-    assert isinstance(spec, RestoringAnalysis)
+def run(case: Case, spec: RestoringAnalysis, report: Report) -> AnalysisResult:
+    """Run the restoring analysis ``spec`` (``case.analysis``) of ``case``."""
     resolved = resolve_mooring(case)
     system = resolved.system
     rest = solve_rest(resolved)

@@ -5,6 +5,13 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from moorlab.case import Case
+from moorlab.case.analysis import (
+    DecayAnalysis,
+    RestoringAnalysis,
+    StaticAnalysis,
+    TimeDomainAnalysis,
+)
+from moorlab.case.hydro_analysis import HydroAnalysis
 from moorlab.results import AnalysisResult
 
 ProgressFn = Callable[[float, str], None]
@@ -42,19 +49,21 @@ def run_case(
         if progress is not None:
             progress(fraction, message)
 
-    report(0.0, f"{case.analysis.kind} analysis started")
-    kind = case.analysis.kind
-    if kind == "static":
-        result = static.run(case, report)
-    elif kind == "restoring":
-        result = restoring.run(case, report)
-    elif kind == "decay":
-        result = decay.run(case, report, should_cancel)
-    elif kind == "time_domain":
-        result = time_domain.run(case, report, should_cancel)
-    elif kind == "hydro":
-        result = hydro.run(case, report)
-    else:  # pragma: no cover - the case model admits only the kinds above
-        raise ValueError(f"unsupported analysis kind {kind}")
+    analysis = case.analysis
+    report(0.0, f"{analysis.kind} analysis started")
+    # chosen by the type of the analysis model; each analysis gets the narrowed object
+    match analysis:
+        case StaticAnalysis():
+            result = static.run(case, analysis, report)
+        case RestoringAnalysis():
+            result = restoring.run(case, analysis, report)
+        case DecayAnalysis():
+            result = decay.run(case, analysis, report, should_cancel)
+        case TimeDomainAnalysis():
+            result = time_domain.run(case, analysis, report, should_cancel)
+        case HydroAnalysis():
+            result = hydro.run(case, analysis, report)
+        case _:  # pragma: no cover - the case model admits only the kinds above
+            raise ValueError(f"unsupported analysis kind {analysis.kind}")
     report(1.0, "done")
     return result

@@ -37,8 +37,8 @@ def solve_rest(resolved: ResolvedMooring) -> np.ndarray:
     ).position
 
 
-def run(case: Case, report: Report) -> AnalysisResult:
-    """Run a static analysis of ``case`` (its ``analysis`` is a StaticAnalysis)."""
+def run(case: Case, analysis: StaticAnalysis, report: Report) -> AnalysisResult:
+    """Run the static analysis ``analysis`` (``case.analysis``) of ``case``."""
     resolved = resolve_mooring(case)
     report(0.2, "anchors placed")
     system = resolved.system
@@ -46,8 +46,7 @@ def run(case: Case, report: Report) -> AnalysisResult:
     imbalance = mooring_loads(system, placed).force
     rest = solve_rest(resolved)
     report(0.5, "rest equilibrium found")
-    assert isinstance(case.analysis, StaticAnalysis)
-    sl = case.analysis.steady_load
+    sl = analysis.steady_load
     load = np.array([sl.fx_n, sl.fy_n, sl.mz_n_m])
     env_loads = EnvironmentLoads(case)
     eq, mean, iterations = solve_with_environment(resolved, load, env_loads, rest)

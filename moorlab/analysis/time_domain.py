@@ -24,10 +24,10 @@ from moorlab.case.analysis import TimeDomainAnalysis
 from moorlab.results import AnalysisResult
 
 
-def run(case: Case, report: Report, should_cancel: CancelFn | None = None) -> AnalysisResult:
-    """Run the time-domain analysis of ``case`` (its ``analysis`` is a TimeDomainAnalysis)."""
-    a = case.analysis
-    assert isinstance(a, TimeDomainAnalysis)
+def run(
+    case: Case, a: TimeDomainAnalysis, report: Report, should_cancel: CancelFn | None = None
+) -> AnalysisResult:
+    """Run the time-domain analysis ``a`` (``case.analysis``) of ``case``."""
     t0 = time.perf_counter()
     asm = assemble(
         case,
