@@ -33,6 +33,10 @@ def _scales(system: MooringSystem) -> tuple[float, float]:
     return force, lever
 
 
+START_ZERO_M = 1e-6
+"""Starts closer than this to the origin (m, and m of lever times yaw) start at the origin."""
+
+
 def solve_equilibrium(
     system: MooringSystem,
     steady_load: ArrayLike,
@@ -82,11 +86,17 @@ def solve_equilibrium(
     def jac(p: FloatArray) -> FloatArray:
         return -stiffness_matrix(system, p * q_scale) * q_scale[None, :] / scale[:, None]
 
+    p0 = q0 / q_scale
+    if np.max(np.abs(p0)) < START_ZERO_M:
+        # MINPACK bounds the first step by ``factor * |x0|`` (by ``factor`` only when x0 is 0):
+        # a start a rounding error away from the origin (a rest position of 1e-14 m) would
+        # allow steps of 1e-12 m and stall. Within a micrometre, start at the origin itself.
+        p0 = np.zeros(3)
     failure: EngineError | None = None
     best = None
     for method in ("hybr", "lm"):
         try:
-            sol = root(fun, q0 / q_scale, jac=jac, method=method, options={"xtol": 1e-13})
+            sol = root(fun, p0, jac=jac, method=method, options={"xtol": 1e-13})
         except EngineError as exc:  # a trial position beyond a line's reach
             failure = failure or exc
             continue

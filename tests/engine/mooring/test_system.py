@@ -242,3 +242,14 @@ def test_over_capacity_names_the_line(sym):
         solve_equilibrium(sym, np.array([1.0e7, 0.0, 0.0]))
     with pytest.raises(EngineInputError, match="names must have one entry per line"):
         MooringSystem(sym.fairleads, sym.anchors, sym.lines, sym.depth, names=("a",))
+
+
+@pytest.mark.parametrize("start", [1e-14, -3e-9, 4e-7])
+def test_equilibrium_from_a_start_a_rounding_error_from_the_origin(sym, start):
+    """A rest position of ~1e-14 m (the rest solve of a symmetric spread) used as the start:
+    MINPACK's first step is bounded by 100 |x0|, so without care the search stalls at the start
+    (seen on a first case of a new user, issue 12)."""
+    load = np.array([0.0, 2.0e5, 0.0])
+    eq = solve_equilibrium(sym, load, initial=np.array([start, start, start * 1e-3]))
+    assert np.allclose(eq.residual, 0.0, atol=1e-3)
+    assert eq.position[1] > 0.1  # it moved, along the load
