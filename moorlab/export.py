@@ -18,7 +18,7 @@ import re
 import zipfile
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, SupportsFloat
 
 import numpy as np
 
@@ -50,8 +50,9 @@ def _cell(text: str) -> str:
     return text
 
 
-def json_number(x: float | np.floating[Any]) -> float | None:
-    """A float for JSON (NaN and infinities become None)."""
+def json_number(x: SupportsFloat | np.ndarray) -> float | None:
+    """A float for JSON (NaN and infinities become None): the one JSON-safe number of moorlab
+    (:func:`jsonable` converts whole structures with it)."""
     f = float(x)
     return f if math.isfinite(f) else None
 
@@ -197,8 +198,14 @@ def iter_seed_sections(
         yield from iter_series_csv(axis, axis_values, channels, [a[0] for a in arrays])
         return
     for k, seed in enumerate(seeds):
-        yield ("" if k == 0 else "\n") + f"# seed {seed}\n"
+        yield seed_heading(k, seed)
         yield from iter_series_csv(axis, axis_values, channels, [a[k] for a in arrays])
+
+
+def seed_heading(k: int, seed: int) -> str:
+    """The line that opens the ``k``-th seed's section of a multi-seed CSV: ``# seed N``, after a
+    blank line from the second section on (the one definition of the sections' layout)."""
+    return ("" if k == 0 else "\n") + f"# seed {seed}\n"
 
 
 def block_csv(block: SeriesBlock, seed: int | None = None) -> str:
@@ -239,7 +246,7 @@ def iter_envelope_csv(
     highs = [np.atleast_2d(np.asarray(v, dtype=float)) for v in maxima]
     for k, seed in enumerate(seeds):
         if len(seeds) > 1:
-            yield ("" if k == 0 else "\n") + f"# seed {seed}\n"
+            yield seed_heading(k, seed)
         data = [np.asarray(axis_last, dtype=float)]
         for lo, hi in zip(lows, highs, strict=True):
             data += [lo[k], hi[k]]

@@ -8,7 +8,6 @@ kinds, the abscissa and seed-mean markers) is defined here; :mod:`store.result_r
 from __future__ import annotations
 
 import json
-import math
 import zlib
 from collections.abc import Iterable
 from typing import Any
@@ -16,6 +15,7 @@ from typing import Any
 import numpy as np
 from sqlalchemy import Connection, Table, insert
 
+from moorlab.export import jsonable
 from moorlab.results import AnalysisResult, SeriesBlock
 from store import chunks
 from store.models import JobResultRow, ResultChunkRow, utcnow
@@ -38,21 +38,6 @@ each, zlib-compressed bytes, ``count`` the uncompressed size."""
 CHUNKS: Table = ResultChunkRow.__table__  # type: ignore[assignment]
 RESULTS: Table = JobResultRow.__table__  # type: ignore[assignment]
 _INSERT_BATCH = 500
-
-
-def to_json_value(value: Any) -> Any:
-    """A JSON-safe copy: numpy scalars and arrays to Python, NaN and infinities to None."""
-    if isinstance(value, dict):
-        return {str(k): to_json_value(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [to_json_value(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return to_json_value(value.tolist())
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
 
 
 def _block_rows(job_id: str, kind: str, block: SeriesBlock) -> Iterable[dict[str, Any]]:
@@ -92,7 +77,7 @@ def _statistics_rows(job_id: str, rows: list[dict[str, Any]]) -> list[dict[str, 
         seed = row.get("seed")
         key = AXIS if seed == "all" else seed
         if isinstance(key, int) and not isinstance(key, bool):
-            by_seed.setdefault(key, []).append(to_json_value(row))
+            by_seed.setdefault(key, []).append(jsonable(row))
     return [
         {
             "job_id": job_id,
@@ -175,9 +160,9 @@ def write_result(conn: Connection, *, job_id: str, result: AnalysisResult) -> in
     conn.execute(
         insert(RESULTS).values(
             job_id=job_id,
-            meta=to_json_value(result.meta()),
-            summary=to_json_value(result.summary),
-            statistics=to_json_value(result.statistics),
+            meta=jsonable(result.meta()),
+            summary=jsonable(result.summary),
+            statistics=jsonable(result.statistics),
             created_at=utcnow(),
         )
     )

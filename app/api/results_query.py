@@ -247,7 +247,7 @@ def stream_series_csv(
     def opening(k: int, seed: int) -> str:
         if len(seeds) == 1:
             return header
-        return ("" if k == 0 else "\n") + f"# seed {seed}\n" + header
+        return export.seed_heading(k, seed) + header
 
     opened, current = 0, None
     for s, x, data in pieces:

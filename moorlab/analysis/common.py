@@ -11,6 +11,7 @@ import numpy as np
 from engine.mooring.system import MooringLoads, mooring_loads, stiffness_matrix
 from moorlab.analysis.translate import ResolvedMooring
 from moorlab.case import Case
+from moorlab.export import json_number
 from moorlab.results import ChannelInfo
 
 Report = Callable[[float, str], None]
@@ -97,7 +98,7 @@ def single_state_statistics(
     """Statistics rows of a deterministic state: one sample, so mean = min = max, std = 0."""
     rows = []
     for ch, v in zip(channels, np.asarray(values, dtype=float), strict=True):
-        val = _json_float(v)
+        val = json_number(v)
         rows.append(
             {
                 "channel": ch.name,
@@ -117,7 +118,7 @@ def stiffness_summary(system, position: np.ndarray) -> dict[str, Any]:
     k = stiffness_matrix(system, position)
     return {
         "dofs": ["x", "y", "yaw"],
-        "matrix": [[_json_float(v) for v in row] for row in k],
+        "matrix": [[json_number(v) for v in row] for row in k],
         "units": [["N/m", "N/m", "N/rad"], ["N/m", "N/m", "N/rad"], ["N m/m", "N m/m", "N m/rad"]],
         "frame": "earth",
     }
@@ -145,8 +146,8 @@ def lines_summary(
                         "material": p.label,
                         "submerged_weight_n_m": p.w_n_m,
                         "ea_n": p.ea_n,
-                        "mbl_n": _json_float(p.mbl_n),
-                        "mass_kg_m": _json_float(p.mass_kg_m),
+                        "mbl_n": json_number(p.mbl_n),
+                        "mass_kg_m": json_number(p.mass_kg_m),
                     }
                     for p in resolved.props[k]
                 ],
@@ -155,7 +156,7 @@ def lines_summary(
                     "y_m": float(sysm.anchors[k, 1]),
                     "z_m": float(sysm.anchors[k, 2]),
                 },
-                "mbl_n": _json_float(resolved.mbl_n[k]),
+                "mbl_n": json_number(resolved.mbl_n[k]),
                 "rest": {
                     "tension_n": float(loads_rest.tension[k]),
                     "horizontal_span_m": float(loads_rest.span[k]),
@@ -164,8 +165,3 @@ def lines_summary(
             }
         )
     return out
-
-
-def _json_float(v: float) -> float | None:
-    v = float(v)
-    return v if math.isfinite(v) else None

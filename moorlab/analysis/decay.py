@@ -22,12 +22,8 @@ from moorlab.analysis.runner import AnalysisCancelled, CancelFn
 from moorlab.analysis.td_problem import assemble, matrix_json, position_json, time_block
 from moorlab.case import Case
 from moorlab.case.analysis import DecayAnalysis
+from moorlab.export import json_number
 from moorlab.results import AnalysisResult
-
-
-def _num(v: float) -> float | None:
-    v = float(v)
-    return v if math.isfinite(v) else None
 
 
 def run(
@@ -74,20 +70,20 @@ def run(
     d = run_.analysis
     scale = math.degrees(1.0) if yaw else 1.0
     unit = "deg" if yaw else "m"
-    periods = [_num(p) for p in run_.result.natural_periods_s]
+    periods = [json_number(p) for p in run_.result.natural_periods_s]
     decay: dict[str, Any] = {
         "dof": a.dof,
         "initial_offset": a.initial_offset,
         "unit": unit,
-        "period_s": _num(d.period_s),
-        "period_troughs_s": _num(d.period_troughs_s),
-        "natural_period_s": _num(d.natural_period_s),
-        "damping_ratio_mean": _num(d.damping_ratio_mean),
-        "amplitude": [_num(x * scale) for x in d.amplitude],
-        "log_decrement": [_num(x) for x in d.log_decrement],
-        "damping_ratio": [_num(x) for x in d.damping_ratio],
-        "linear_damping_per_mass_1_s": _num(d.linear_damping_per_mass),
-        "quadratic_damping_per_mass": _num(d.quadratic_damping_per_mass / scale),
+        "period_s": json_number(d.period_s),
+        "period_troughs_s": json_number(d.period_troughs_s),
+        "natural_period_s": json_number(d.natural_period_s),
+        "damping_ratio_mean": json_number(d.damping_ratio_mean),
+        "amplitude": [json_number(x * scale) for x in d.amplitude],
+        "log_decrement": [json_number(x) for x in d.log_decrement],
+        "damping_ratio": [json_number(x) for x in d.damping_ratio],
+        "linear_damping_per_mass_1_s": json_number(d.linear_damping_per_mass),
+        "quadratic_damping_per_mass": json_number(d.quadratic_damping_per_mass / scale),
         "quadratic_damping_unit": f"1/{unit}",
         "method": "logarithmic decrement of successive maxima (engine.post.decay)",
     }
@@ -107,7 +103,7 @@ def run(
         "warnings": list(run_.result.warnings),
         "wall_time_s": time.perf_counter() - t0,
     }
-    summary["decay"]["record_peaks"] = [_num(v * scale) for v in np.asarray(d.peak_values)]
+    summary["decay"]["record_peaks"] = [json_number(v * scale) for v in np.asarray(d.peak_values)]
     return AnalysisResult(
         analysis="decay",
         channels=list(block.channels),

@@ -18,6 +18,7 @@ from engine.post.extremes import gumbel_mpm, rayleigh_mpm
 from engine.post.spectra import welch_spectrum
 from engine.post.statistics import aggregate_over_seeds, record_statistics
 from engine.post.welch_segment import BINS_PER_PEAK, choose_segment
+from moorlab.export import json_number
 from moorlab.results import ChannelInfo, SeriesBlock
 
 #: Statistics written per row, in this order (the RecordStatistics fields we report).
@@ -34,11 +35,6 @@ ROW_FIELDS: tuple[str, ...] = (
 )
 #: Fewest seeds for a Gumbel fit to the per-seed maxima.
 MIN_SEEDS_GUMBEL = 3
-
-
-def _num(v: Any) -> float | None:
-    v = float(v)
-    return v if math.isfinite(v) else None
 
 
 def time_statistics(block: SeriesBlock) -> list[dict[str, Any]]:
@@ -67,20 +63,20 @@ def time_statistics(block: SeriesBlock) -> list[dict[str, Any]]:
     for k, ch in enumerate(block.channels):
         for s in range(n_seeds):
             row: dict[str, Any] = {"channel": ch.name, "unit": ch.unit, "seed": s}
-            row.update({f: _num(per[f][s, k]) for f in ROW_FIELDS})
-            row["mpm_rayleigh"] = _num(ray[s, k])
+            row.update({f: json_number(per[f][s, k]) for f in ROW_FIELDS})
+            row["mpm_rayleigh"] = json_number(ray[s, k])
             rows.append(row)
         row = {"channel": ch.name, "unit": ch.unit, "seed": "all"}
-        row.update({f: _num(pooled[f][k]) for f in ROW_FIELDS})
-        row["mean_of_maxima"] = _num(agg.mean_of_maxima[k])
+        row.update({f: json_number(pooled[f][k]) for f in ROW_FIELDS})
+        row["mean_of_maxima"] = json_number(agg.mean_of_maxima[k])
         finite = ray[:, k][np.isfinite(ray[:, k])]
-        row["mpm_rayleigh"] = _num(finite.mean()) if finite.size else None
+        row["mpm_rayleigh"] = json_number(finite.mean()) if finite.size else None
         if gumbel is not None and k in gumbel:
             value, low, high = gumbel[k]
-            row["mpm"] = _num(value)
+            row["mpm"] = json_number(value)
             row["mpm_method"] = "gumbel_mle"
             if low is not None and high is not None:
-                row["mpm_ci90"] = [_num(low), _num(high)]
+                row["mpm_ci90"] = [json_number(low), json_number(high)]
         else:
             row["mpm"] = row["mpm_rayleigh"]
             row["mpm_method"] = "rayleigh"
@@ -193,7 +189,7 @@ def add_tension_design_check(rows: list[dict[str, Any]], mbl_n: dict[str, float]
             continue
         check = tension_design_check(mean, mpm, mbl, keys=DESIGN_CRITERIA)
         row["mbl"] = mbl
-        row["safety_factor"] = _num(check.safety_factor)
+        row["safety_factor"] = json_number(check.safety_factor)
         for key, value in check.utilisation.items():
-            row[f"utilisation_{key}"] = _num(value)
+            row[f"utilisation_{key}"] = json_number(value)
         row["design_factors_verified"] = bool(check.all_factors_verified)

@@ -16,6 +16,7 @@ from sqlalchemy import delete, update
 
 from moorlab.analysis.post import time_spectra, time_statistics
 from moorlab.case import Case
+from moorlab.export import jsonable
 from moorlab.results import AnalysisResult, ChannelInfo, SeriesBlock
 from store import cases, chunks, jobs, queue, result_reads, result_writes
 from store.db import make_session_factory
@@ -274,7 +275,7 @@ def test_spectra_mean_over_seeds(db_session, job, time_result) -> None:
 def test_statistics_are_stored_once_and_read_without_chunks(db_session, job, time_result) -> None:
     _corrupt(db_session, job)  # every chunk: statistics and meta must not need any
     rows = result_reads.get_statistics(session=db_session, job_id=job)
-    assert rows == json.loads(json.dumps(result_writes.to_json_value(time_result.statistics)))
+    assert rows == json.loads(json.dumps(jsonable(time_result.statistics)))
     per_seed = [r for r in rows if r["seed"] != "all"]
     aggregated = [r for r in rows if r["seed"] == "all"]
     assert len(per_seed) == 3 * len(CHANNELS) and len(aggregated) == len(CHANNELS)
