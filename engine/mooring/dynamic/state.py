@@ -1,0 +1,226 @@
+"""State of a batch of dynamic lines and its stepping API (the future vessel force element).
+
+`LineBatch` holds the node states of ``batch x n_lines`` lines (members x lines of a vessel) and
+advances them over one vessel time step, sub-stepping inside with the explicit step of the
+kernel, given the fairlead positions and velocities at the END of the step (those at its start
+are the state's). The fairlead follows the cubic Hermite curve through both ends, so its
+position and velocity are continuous across vessel steps.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from engine.errors import EngineInputError
+from engine.mooring.dynamic import kernel
+from engine.mooring.dynamic import model as mdl
+from engine.mooring.line import LineSpec
+from engine.mooring.profile import line_profile
+
+FloatArray = NDArray[np.float64]
+
+SCHEMES = {"verlet": kernel.SCHEME_VERLET, "rk2": kernel.SCHEME_RK2}
+#: Default step as a fraction of the stability limit ``2/omega_max`` (Verlet) or
+#: ``1/omega_max`` (RK2 with internal damping; see the benchmark for the measurements).
+STEP_FRACTION = {"verlet": 0.5, "rk2": 0.5}
+
+
+def hermite_path(
+    p0: FloatArray, v0: FloatArray, p1: FloatArray, v1: FloatArray, h: float
+) -> FloatArray:
+    """Cubic coefficients (..., 4, 3) of the curve with position/velocity p0, v0 at 0 and
+    p1, v1 at h (s), in powers of the time since 0."""
+    c2 = (3.0 * (p1 - p0) / h - 2.0 * v0 - v1) / h
+    c3 = (2.0 * (p0 - p1) / h + v0 + v1) / (h * h)
+    return np.ascontiguousarray(np.stack([p0, v0, c2, c3], axis=-2))
+
+
+def initial_positions(
+    spec: LineSpec, counts: NDArray[np.int64], anchor: FloatArray, fairlead: FloatArray
+) -> FloatArray:
+    """Node positions (n+1, 3) on the quasi-static profile (`engine.mooring.line_profile`)."""
+    d = fairlead - anchor
+    span = math.hypot(d[0], d[1])
+    if span <= 0 or d[2] < 0:
+        raise EngineInputError(
+            f"the fairlead {fairlead.tolist()} must be above the anchor {anchor.tolist()} and "
+            "horizontally away from it"
+        )
+    n = int(counts.sum())
+    prof = line_profile(spec, span, float(d[2]), n_points=max(40 * n, 2001))
+    ends = np.concatenate([[0.0], np.cumsum([s.length for s in spec.segments])])
+    s_nodes = np.concatenate(
+        [np.linspace(ends[c], ends[c + 1], int(cnt) + 1)[:-1] for c, cnt in enumerate(counts)]
+        + [[ends[-1]]]
+    )
+    x = np.interp(s_nodes, prof.s, prof.x)
+    z = np.interp(s_nodes, prof.s, prof.z)
+    e = np.array([d[0] / span, d[1] / span, 0.0])
+    out = anchor[None, :] + x[:, None] * e[None, :]
+    out[:, 2] = anchor[2] + z
+    out[-1] = fairlead
+    return out
+
+
+@dataclass
+class LineBatch:
+    """Node states of ``batch x n_lines`` lumped-mass lines.
+
+    Build it with `LineBatch.create`; then `relax` and `step`. Shapes: ``pos``, ``vel``, ``acc``
+    (batch*n_lines, s_max+1, 3) m, m/s, m/s2; ``eps2`` (batch*n_lines, s_max).
+    """
+
+    lines: mdl.DynamicLines  # one entry per (member, line), member-major
+    batch: int
+    n_lines: int
+    pos: FloatArray
+    vel: FloatArray
+    acc: FloatArray
+    eps2: FloatArray
+    dt: float
+    scheme: str = "verlet"
+    time: float = 0.0
+    fairlead_force: FloatArray = field(default_factory=lambda: np.zeros((0, 3)))
+    tension: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+
+    @classmethod
+    def create(
+        cls,
+        specs: Sequence[LineSpec],
+        parts: Sequence[tuple[FloatArray, FloatArray, float]],
+        counts: Sequence[NDArray[np.int64]],
+        anchors: ArrayLike,
+        fairleads: ArrayLike,
+        *,
+        depth: float,
+        seabed_stiffness: float = 3.0e6,
+        seabed_damping: float = 3.0e5,
+        current: ArrayLike | None = None,
+        dt: float | None = None,
+        scheme: str = "verlet",
+    ) -> LineBatch:
+        """Lines on their quasi-static profiles, at rest.
+
+        specs, parts, counts : per line (n_lines): the LineSpec, `model.build_line`'s output and
+            the lumped segments per case segment.
+        anchors : (n_lines, 3) or (batch, n_lines, 3); fairleads : (batch, n_lines, 3), m.
+        current : (3,), (n_lines, 3) or (batch, n_lines, 3), m/s.
+        dt : float, optional. Explicit step, s; default ``STEP_FRACTION`` of the stability limit.
+        """
+        if scheme not in SCHEMES:
+            raise EngineInputError(f"scheme must be one of {', '.join(SCHEMES)}; got {scheme!r}")
+        fl = np.asarray(fairleads, float)
+        if fl.ndim == 2:
+            fl = fl[None]
+        n_lines = len(specs)
+        if fl.shape[1:] != (n_lines, 3) or len(parts) != n_lines or len(counts) != n_lines:
+            raise EngineInputError(
+                f"fairleads must have shape (batch, {n_lines}, 3) for {n_lines} lines; "
+                f"got {fl.shape}"
+            )
+        batch = fl.shape[0]
+        an = np.broadcast_to(np.asarray(anchors, float), (batch, n_lines, 3))
+        cur = None
+        if current is not None:
+            cur = np.broadcast_to(np.asarray(current, float), (batch, n_lines, 3)).reshape(-1, 3)
+        lines = mdl.stack_lines(
+            [parts[j] for _ in range(batch) for j in range(n_lines)],
+            depth=depth,
+            seabed_stiffness=seabed_stiffness,
+            seabed_damping=seabed_damping,
+            current=cur,
+        )
+        s_max = lines.seg.shape[1]
+        pos = np.zeros((batch * n_lines, s_max + 1, 3))
+        for m in range(batch):
+            for j in range(n_lines):
+                p = initial_positions(specs[j], np.asarray(counts[j]), an[m, j], fl[m, j])
+                pos[m * n_lines + j, : p.shape[0]] = p
+                pos[m * n_lines + j, p.shape[0] :] = p[-1]
+        limit = 2.0 / lines.omega_max if scheme == "verlet" else 1.0 / lines.omega_max
+        step = STEP_FRACTION[scheme] * limit if dt is None else float(dt)
+        if not step > 0:
+            raise EngineInputError(f"dt must be > 0 s; got {dt}")
+        return cls(
+            lines=lines,
+            batch=batch,
+            n_lines=n_lines,
+            pos=pos,
+            vel=np.zeros_like(pos),
+            acc=np.zeros_like(pos),
+            eps2=np.zeros(lines.seg.shape[:2]),
+            dt=step,
+            scheme=scheme,
+            fairlead_force=np.zeros((batch * n_lines, 3)),
+            tension=np.zeros(lines.seg.shape[:2]),
+        )
+
+    def _fairlead_state(self) -> tuple[FloatArray, FloatArray]:
+        idx = np.arange(self.pos.shape[0])
+        return self.pos[idx, self.lines.n_seg].copy(), self.vel[idx, self.lines.n_seg].copy()
+
+    def _advance(self, path: FloatArray, duration: float, alpha: float = 0.0) -> None:
+        n_steps = max(int(math.ceil(duration / self.dt - 1e-9)), 1)
+        env = self.lines.env.copy()
+        env[mdl.E_ALPHA] = alpha
+        kernel.advance(
+            self.pos,
+            self.vel,
+            self.acc,
+            self.eps2,
+            self.lines.n_seg,
+            self.lines.seg,
+            self.lines.node,
+            env,
+            self.lines.current,
+            path,
+            duration / n_steps,
+            n_steps,
+            SCHEMES[self.scheme],
+            self.fairlead_force,
+            self.tension,
+        )
+        self.time += duration
+
+    def step(self, duration: float, fairlead_pos: ArrayLike, fairlead_vel: ArrayLike) -> FloatArray:
+        """Advance by ``duration`` (s) to fairlead positions/velocities (batch, n_lines, 3)
+        (m, m/s, earth frame) and return the force of each line on its fairlead at the end,
+        (batch, n_lines, 3), N."""
+        if not duration > 0:
+            raise EngineInputError(f"duration must be > 0 s; got {duration}")
+        shape = (self.batch, self.n_lines, 3)
+        p1 = np.broadcast_to(np.asarray(fairlead_pos, float), shape).reshape(-1, 3)
+        v1 = np.broadcast_to(np.asarray(fairlead_vel, float), shape).reshape(-1, 3)
+        p0, v0 = self._fairlead_state()
+        self._advance(hermite_path(p0, v0, p1, v1, duration), duration)
+        return self.fairlead_force.reshape(shape).copy()
+
+    def relax(
+        self, *, max_time_s: float = 600.0, chunk_s: float = 10.0, rtol: float = 1e-6
+    ) -> float:
+        """Settle with the fairleads held (extra mass-proportional damping ``alpha`` = 0.2
+        1/s) until the fairlead forces change by less than ``rtol`` over a chunk; returns the
+        time spent, s (the clock is reset to 0 afterwards)."""
+        p0, _ = self._fairlead_state()
+        hold = hermite_path(p0, 0.0 * p0, p0, 0.0 * p0, chunk_s)
+        self.vel[:] = 0.0
+        prev = None
+        spent = 0.0
+        while spent < max_time_s:
+            self._advance(hold, chunk_s, alpha=0.2)
+            spent += chunk_s
+            f = np.linalg.norm(self.fairlead_force, axis=-1)
+            if prev is not None and np.all(np.abs(f - prev) <= rtol * np.maximum(f, 1.0)):
+                break
+            prev = f
+        self.time = 0.0
+        return spent
+
+    def anchor_tension(self) -> FloatArray:
+        """Tension of each line's bottom segment, (batch, n_lines), N."""
+        return self.tension[:, 0].reshape(self.batch, self.n_lines).copy()
