@@ -39,6 +39,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from engine.errors import EngineInputError
+from engine.mooring.dynamic.stability import stable_step
 from engine.mooring.line import LineSpec
 
 FloatArray = NDArray[np.float64]
@@ -73,6 +74,8 @@ class DynamicLines:
         speed (m/s), extra mass-proportional damping (1/s; used only while relaxing).
     current : (n_lines, 3) float, uniform current velocity, m/s, earth frame.
     omega_max : float, highest axial natural frequency estimate ``2 (N/L) sqrt(EA/m)``, rad/s.
+    dt_stable : dict, the largest stable step of each scheme ("verlet", "rk2"), s
+        (`engine.mooring.dynamic.stability`).
     """
 
     n_seg: NDArray[np.int64]
@@ -81,6 +84,7 @@ class DynamicLines:
     env: FloatArray
     current: FloatArray
     omega_max: float
+    dt_stable: dict[str, float]
 
     @property
     def n_lines(self) -> int:
@@ -285,4 +289,27 @@ def stack_lines(
     cur = np.zeros((len(parts), 3)) if current is None else np.asarray(current, float)
     cur = np.ascontiguousarray(np.broadcast_to(cur, (len(parts), 3)), dtype=float)
     env = np.array([depth, seabed_stiffness, seabed_damping, friction_ramp_speed, 0.0])
-    return DynamicLines(n_seg, seg, node, env, cur, max(p[2] for p in parts))
+    omega2, gamma = _oscillators(n_seg, seg, node, env)
+    dt_stable = {sch: stable_step(omega2, gamma, sch) for sch in ("verlet", "rk2")}
+    return DynamicLines(n_seg, seg, node, env, cur, max(p[2] for p in parts), dt_stable)
+
+
+def _oscillators(
+    n_seg: NDArray[np.int64], seg: FloatArray, node: FloatArray, env: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """(omega**2, gamma) of the step-limiting oscillators of every line (see `stability`)."""
+    w2, gam = [], []
+    for b, ns in enumerate(n_seg):
+        sg, nd = seg[b, :ns], node[b, : ns + 1]
+        mt = nd[:, N_MASS] + nd[:, N_AT]
+        mn = nd[:, N_MASS] + nd[:, N_AN]
+        inv = 1.0 / mt[:-1] + 1.0 / mt[1:]
+        w2.append(2.0 * sg[:, S_EA] / sg[:, S_L0] * inv)
+        gam.append(2.0 * sg[:, S_BA] / sg[:, S_L0] * inv)
+        w2.append(env[E_KB] * nd[:, N_BED] / mn)
+        gam.append(env[E_CB] * nd[:, N_BED] / mn)
+        w2.append(np.zeros(ns + 1))
+        gam.append(
+            nd[:, N_MU] * np.maximum(nd[:, N_WGT], 0.0) / (env[E_VFRIC] * np.minimum(mt, mn))
+        )
+    return np.concatenate(w2), np.concatenate(gam)

@@ -25,9 +25,9 @@ from engine.mooring.profile import line_profile
 FloatArray = NDArray[np.float64]
 
 SCHEMES = {"verlet": kernel.SCHEME_VERLET, "rk2": kernel.SCHEME_RK2}
-#: Default step as a fraction of the stability limit ``2/omega_max`` (Verlet) or
-#: ``1/omega_max`` (RK2 with internal damping; see the benchmark for the measurements).
-STEP_FRACTION = {"verlet": 0.5, "rk2": 0.5}
+#: Default step as a fraction of the largest stable step of the scheme
+#: (`engine.mooring.dynamic.stability`; see bench/dynamic_lines.py for the measurements).
+STEP_FRACTION = 0.8
 
 
 def hermite_path(
@@ -142,8 +142,7 @@ class LineBatch:
                 p = initial_positions(specs[j], np.asarray(counts[j]), an[m, j], fl[m, j])
                 pos[m * n_lines + j, : p.shape[0]] = p
                 pos[m * n_lines + j, p.shape[0] :] = p[-1]
-        limit = 2.0 / lines.omega_max if scheme == "verlet" else 1.0 / lines.omega_max
-        step = STEP_FRACTION[scheme] * limit if dt is None else float(dt)
+        step = STEP_FRACTION * lines.dt_stable[scheme] if dt is None else float(dt)
         if not step > 0:
             raise EngineInputError(f"dt must be > 0 s; got {dt}")
         return cls(

@@ -69,7 +69,9 @@ def test_kernel_rhs_equals_reference(alpha: float) -> None:
     lines, pos, vel, eps2 = _batch()
     env = lines.env.copy()
     env[mdl.E_ALPHA] = alpha
-    ref_lines = mdl.DynamicLines(lines.n_seg, lines.seg, lines.node, env, lines.current, 1.0)
+    ref_lines = mdl.DynamicLines(
+        lines.n_seg, lines.seg, lines.node, env, lines.current, 1.0, lines.dt_stable
+    )
     acc_r, de2_r, ten_r, fair_r = reference_rhs(ref_lines, pos, vel, eps2)
     assert np.count_nonzero(ten_r) > 5 and np.any(ten_r == 0.0)  # both taut and slack seen
     for b in range(2):
