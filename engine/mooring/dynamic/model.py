@@ -301,15 +301,17 @@ def _oscillators(
     w2, gam = [], []
     for b, ns in enumerate(n_seg):
         sg, nd = seg[b, :ns], node[b, : ns + 1]
-        mt = nd[:, N_MASS] + nd[:, N_AT]
-        mn = nd[:, N_MASS] + nd[:, N_AN]
-        inv = 1.0 / mt[:-1] + 1.0 / mt[1:]
+        # The end nodes are prescribed: they do not move under the forces (1/M = 0).
+        free = np.zeros(ns + 1)
+        free[1:ns] = 1.0
+        imt = free / (nd[:, N_MASS] + nd[:, N_AT])
+        imn = free / (nd[:, N_MASS] + nd[:, N_AN])
+        inv = imt[:-1] + imt[1:]
         w2.append(2.0 * sg[:, S_EA] / sg[:, S_L0] * inv)
         gam.append(2.0 * sg[:, S_BA] / sg[:, S_L0] * inv)
-        w2.append(env[E_KB] * nd[:, N_BED] / mn)
-        gam.append(env[E_CB] * nd[:, N_BED] / mn)
+        w2.append(env[E_KB] * nd[:, N_BED] * imn)
+        gam.append(env[E_CB] * nd[:, N_BED] * imn)
         w2.append(np.zeros(ns + 1))
-        gam.append(
-            nd[:, N_MU] * np.maximum(nd[:, N_WGT], 0.0) / (env[E_VFRIC] * np.minimum(mt, mn))
-        )
+        wgt = np.maximum(nd[:, N_WGT], 0.0)
+        gam.append(nd[:, N_MU] * wgt / env[E_VFRIC] * np.maximum(imt, imn))
     return np.concatenate(w2), np.concatenate(gam)

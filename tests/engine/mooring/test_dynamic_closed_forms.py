@@ -1,0 +1,209 @@
+"""Dynamic lines against closed forms and conservation laws.
+
+References:
+- taut elastic bar fixed at one end with a tip mass M and a tip spring k: the modes of
+  ``u = sin(beta x)`` satisfy ``tan(beta L) = EA beta / (M omega**2 - k)``, ``omega = beta c``,
+  ``c = sqrt(EA/m)`` (e.g. Meirovitch, Fundamentals of Vibrations, 2001, section 8.6);
+- taut string: ``omega_1 = (pi/X) sqrt(T0/mu)`` with X the stretched length and mu the mass per
+  stretched length (d'Alembert);
+- terminal velocity of a weight W under quadratic drag D |v| v: ``v = sqrt(W/D)``;
+- energy of an undamped line (no drag, damping or seabed) is conserved; velocity Verlet keeps
+  its error bounded and O(dt**2) (Hairer, Lubich & Wanner 2003).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from engine.mooring import LineSpec, Segment
+from engine.mooring.dynamic import LineBatch, build_line, simulate_prescribed, stack_lines
+from engine.mooring.dynamic import model as mdl
+from tests.engine.mooring.dynamic_fixture import (
+    DEPTH,
+    FPSO_LINE,
+    chain_kwargs,
+    fairlead_path,
+)
+
+NO_DRAG = {"cd_normal": 0.0, "cd_axial": 0.0, "ca_normal": 0.0, "ca_axial": 0.0}
+
+
+def _batch(
+    spec: LineSpec, counts: list[int], pos: np.ndarray, dt: float | None = None, **kw: object
+) -> LineBatch:
+    """A one-line batch with the given node positions, at rest, far above the seabed."""
+    args = {"diameter_m": 0.1, "internal_damping": 0.0, **NO_DRAG, **kw}
+    part = build_line(spec, n_segments=counts, **args)  # type: ignore[arg-type]
+    lines = stack_lines([part], depth=1e4, seabed_stiffness=3e6, seabed_damping=3e5)
+    p = pos[None].astype(float).copy()
+    step = 0.8 * lines.dt_stable["verlet"] if dt is None else dt
+    return LineBatch(
+        lines, 1, 1, p, np.zeros_like(p), np.zeros_like(p), np.zeros(lines.seg.shape[:2]),
+        step, fairlead_force=np.zeros((1, 3)), tension=np.zeros(lines.seg.shape[:2]),
+    )  # fmt: skip
+
+
+def _hold(batch: LineBatch, duration: float) -> None:
+    n = int(batch.lines.n_seg[0])
+    p = batch.pos[:, n].copy()
+    batch.step(duration, p[None], np.zeros_like(p)[None])
+
+
+def _period(t: np.ndarray, y: np.ndarray) -> float:
+    """Mean period from the upward zero crossings (linear interpolation)."""
+    y = y - y.mean()
+    k = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
+    tc = t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
+    return float(np.diff(tc).mean())
+
+
+def test_axial_frequency_of_bar_with_tip_mass() -> None:
+    L, m, ea, tip_mass, n = 100.0, 100.0, 1e8, 1e4, 50
+    ea_soft, l_soft, f0 = 1e3, 1.0, 1e5  # a soft spring pretensions the tip
+    k_soft = ea_soft / l_soft
+    bar = Segment(L, 0.0, ea, mass_per_length=m)
+    soft = Segment(l_soft, 0.0, ea_soft, mass_per_length=1e-6)
+    spec = LineSpec((bar, soft), (0.0,))
+    c = math.sqrt(ea / m)
+
+    def freq_eq(beta: float) -> float:
+        w = beta * c
+        return math.sin(beta * L) * (tip_mass * w * w - k_soft) - ea * beta * math.cos(beta * L)
+
+    beta = brentq(freq_eq, 1e-6, 0.5 * math.pi / L * 0.9999)
+    omega = beta * c
+    eps0 = f0 / ea
+    x = np.arange(n + 1) * L / n
+    amp = 0.01
+    pos = np.zeros((n + 2, 3))
+    pos[: n + 1, 0] = x * (1.0 + eps0) + amp * np.sin(beta * x) / math.sin(beta * L)
+    pos[n + 1, 0] = L * (1 + eps0) + l_soft + f0 / k_soft
+    batch = _batch(spec, [n, 1], pos, joint_mass_kg=[tip_mass])
+    period = 2.0 * math.pi / omega
+    t, tip = [], []
+    h = period / 200
+    for k in range(1200):
+        _hold(batch, h)
+        t.append((k + 1) * h)
+        tip.append(batch.pos[0, n, 0])
+    measured = _period(np.array(t), np.array(tip))
+    err = measured / period - 1.0
+    print(f"\nbar with tip mass: period {measured:.6f} s, closed form {period:.6f} s, {err:+.4%}")
+    assert abs(err) < 0.005
+
+
+def test_first_transverse_mode_of_taut_string() -> None:
+    L, m, ea, t0, n = 100.0, 10.0, 1e7, 1e5, 40
+    spec = LineSpec((Segment(L, 0.0, ea, mass_per_length=m),))
+    eps0 = t0 / ea
+    span = L * (1.0 + eps0)
+    x = np.arange(n + 1) * span / n
+    pos = np.stack([x, 0.01 * np.sin(np.pi * x / span), np.zeros_like(x)], axis=-1)
+    batch = _batch(spec, [n], pos)
+    omega = math.pi / span * math.sqrt(t0 / (m / (1.0 + eps0)))
+    period = 2.0 * math.pi / omega
+    h = period / 200
+    t, y = [], []
+    for k in range(1000):
+        _hold(batch, h)
+        t.append((k + 1) * h)
+        y.append(batch.pos[0, n // 2, 1])
+    measured = _period(np.array(t), np.array(y))
+    err = measured / period - 1.0
+    print(f"\ntaut string: period {measured:.6f} s, closed form {period:.6f} s, {err:+.4%}")
+    assert abs(err) < 0.002
+
+
+@pytest.mark.parametrize("direction", ["normal", "tangential"])
+def test_terminal_velocity_under_drag(direction: str) -> None:
+    w, m, d, cdn, cdt = 100.0, 30.0, 0.1, 1.2, 0.5
+    spec = LineSpec((Segment(100.0, w, 1e6, mass_per_length=m),))
+    if direction == "normal":  # tangent horizontal: the node falls across the line
+        pos = np.array([[0.0, 0.0, 0.0], [0.5, 0.0, -1.0], [1.0, 0.0, 0.0]])
+        drag = 0.5 * 1025.0 * cdn * d * 50.0  # two half segments of 25 m
+    else:  # tangent vertical: the node falls along the line
+        pos = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 0.0, -2.0]])
+        drag = 0.5 * 1025.0 * cdt * math.pi * d * 50.0
+    batch = _batch(
+        spec, [2], pos, cd_normal=cdn, cd_axial=cdt, ca_normal=1.0, ca_axial=0.5, diameter_m=d
+    )
+    for _ in range(20):
+        _hold(batch, 1.0)
+    v = -batch.vel[0, 1, 2]
+    expected = math.sqrt(w * 100.0 / 2.0 / drag)
+    print(f"\nterminal velocity ({direction}): {v:.6f} m/s, closed form {expected:.6f} m/s")
+    assert batch.pos[0, 1, 2] > -45.0  # still slack: no tension acted
+    assert v == pytest.approx(expected, rel=1e-4)
+
+
+def _energy(batch: LineBatch) -> float:
+    seg, node = batch.lines.seg[0], batch.lines.node[0]
+    p, v = batch.pos[0], batch.vel[0]
+    ns = int(batch.lines.n_seg[0])
+    ln = np.linalg.norm(np.diff(p[: ns + 1], axis=0), axis=-1)
+    stretch = np.maximum(ln - seg[:ns, mdl.S_L0], 0.0)
+    elastic = 0.5 * np.sum(seg[:ns, mdl.S_EA] / seg[:ns, mdl.S_L0] * stretch**2)
+    kinetic = 0.5 * np.sum(node[: ns + 1, mdl.N_MASS] * np.sum(v[: ns + 1] ** 2, axis=-1))
+    return float(elastic + kinetic + np.sum(node[: ns + 1, mdl.N_WGT] * p[: ns + 1, 2]))
+
+
+def _energy_error(dt: float, scheme: str) -> tuple[float, float]:
+    n, L = 20, 90.0
+    spec = LineSpec((Segment(L, 100.0, 1e6, mass_per_length=30.0),))
+    s = np.linspace(0.0, 1.0, n + 1)
+    pos = np.stack([90.0 * s, 0.0 * s, 30.0 * s + 1.0 * np.sin(np.pi * s)], axis=-1)
+    batch = _batch(spec, [n], pos, dt=dt)
+    batch.scheme = scheme
+    e0 = _energy(batch)
+    e = []
+    for _ in range(400):
+        _hold(batch, 0.05)
+        e.append(_energy(batch))
+    de = np.abs(np.array(e) - e0)
+    return float(de.max()), float(de[-40:].max())
+
+
+def test_undamped_line_conserves_energy_to_second_order() -> None:
+    err1, _ = _energy_error(0.005, "verlet")
+    err2, late2 = _energy_error(0.0025, "verlet")
+    print(f"\nenergy error over 20 s: Verlet {err1:.4g} J (dt 5 ms), {err2:.4g} J (2.5 ms), "
+          f"ratio {err1 / err2:.2f}")  # fmt: skip
+    assert 3.5 < err1 / err2 < 4.5  # second order
+    assert late2 <= err2  # bounded: no drift at the end of the run
+    # RK2 (midpoint) is not stable without damping: its energy grows (a fact, not a goal).
+    _, rk_late = _energy_error(0.005, "rk2")
+    assert rk_late > 10.0 * err1
+
+
+def _wf_amplitude(n: int, dt: float | None) -> float:
+    t = np.arange(0.0, 36.0 + 1e-9, 0.1)
+    res = simulate_prescribed(
+        FPSO_LINE, [0.0, 0.0, -DEPTH], t, fairlead_path(t, 1.0), DEPTH, n_segments=n, dt=dt,
+        output_interval=0.1, **chain_kwargs(),
+    )  # fmt: skip
+    last = res.fairlead_tension[-120:]  # the last 12 s period
+    return 0.5 * float(last.max() - last.min())
+
+
+def test_tension_converges_with_segments_and_step() -> None:
+    a = {n: _wf_amplitude(n, None) for n in (20, 40, 80)}
+    print(
+        "\n12 s tension amplitude by segments: "
+        + ", ".join(f"N={n}: {v / 1e3:.2f} kN" for n, v in a.items())
+    )
+    assert abs(a[80] - a[40]) < abs(a[40] - a[20])
+    assert abs(a[80] / a[40] - 1.0) < 0.02
+    base = build_line(FPSO_LINE, n_segments=40, **chain_kwargs())
+    lines = stack_lines([base], depth=DEPTH, seabed_stiffness=3e6, seabed_damping=3e5)
+    dt0 = 0.8 * lines.dt_stable["verlet"]
+    b = {k: _wf_amplitude(40, dt0 / k) for k in (1, 2, 4)}
+    print(
+        "by step (N=40): "
+        + ", ".join(f"dt={dt0 / k * 1e3:.2f} ms: {v / 1e3:.3f} kN" for k, v in b.items())
+    )
+    assert abs(b[4] - b[2]) < abs(b[2] - b[1])
+    assert abs(b[1] / b[4] - 1.0) < 0.01
