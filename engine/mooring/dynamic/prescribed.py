@@ -25,8 +25,10 @@ class PrescribedResult:
     t : (n_out,) output times, s (from ``fairlead_t[0]``).
     fairlead_tension : (..., n_out) magnitude of ``fairlead_force``, N.
     fairlead_force : (..., n_out, 3) force of the line on the fairlead, N, earth frame: the top
-        segment's tension plus the weight, drag and seabed loads lumped at the fairlead node
-        (the node's inertia is not included).
+        segment's tension plus the weight, drag and seabed loads lumped at the fairlead node.
+        The inertia of that node's mass and added mass is not included, as in MoorDyn's coupled
+        points (checked: a point mass there does not change MoorDyn's returned force); a vessel
+        model that needs it adds the node's mass to its own.
     anchor_tension : (..., n_out) tension of the bottom segment, N.
     positions : (..., n_out, n+1, 3) node positions, m (when asked for), else None.
     segment_tension : (..., n_out, n) tension of every segment, N (with positions), else None.

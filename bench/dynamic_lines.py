@@ -1,0 +1,290 @@
+"""Benchmark: lumped-mass dynamic lines (engine.mooring.dynamic) against MoorDyn, one core.
+
+Run ``python bench/dynamic_lines.py`` from the repository root. MoorDyn is NOT a dependency of
+moorlab; install it into your own environment to compare (``pip install moordyn``); without it
+the MoorDyn columns are skipped with a message.
+
+The line: the FPSO's single 84 mm R3 studless chain (``examples/fpso_dicas_static.yaml``,
+materials from `engine.mooring.material`), 1910 m, depth 300 m, fairlead 20 m below the surface,
+1010 kN quasi-static pretension; the fairlead moves along the line's plane,
+``x(t) = 5 sin(2 pi t/100) + 1 sin(2 pi t/12)`` m, for 700 s; statistics over 100-700 s
+(6 slow and 50 wave cycles). Both codes get the same line: mass, EA, internal damping
+BA = 0.8 l0 sqrt(EA m), drag 2.4 / 1.15 on the nominal diameter (MoorDyn: on its volume-equivalent
+diameter, scaled), added mass 1.0 / 0.5, seabed 3e6 Pa/m, 3e5 Pa s/m, no friction.
+
+Prints, per segment count (20, 40, 80): the explicit step, the largest stable step of each scheme,
+the fairlead tension statistics (mean, std, max, 12 s and 100 s amplitudes) of both codes and their
+differences, and the segment-seconds simulated per wall second (median of repeats); the energy
+dissipated per 100 s cycle against Huse's quasi-static line damping (`engine.loads.line_damping`),
+with and without the 12 s motion; and the throughput of a batch of 10 members in one call.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import math  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+from scipy.optimize import brentq  # noqa: E402
+
+from engine.loads.line_damping import huse_energy_per_cycle, line_damping_coefficient  # noqa: E402
+from engine.mooring import LineSpec, Segment, material, solve_line  # noqa: E402
+from engine.mooring.dynamic import (  # noqa: E402
+    LineBatch,
+    build_line,
+    default_coefficients,
+    hermite_path,
+)
+
+DEPTH, FAIR_Z, PRETENSION = 300.0, -20.0, 1010e3
+T_END, T_STAT, DT_OUT = 700.0, 100.0, 0.1
+REPEATS = 3
+MAT = material("chain_studless", 0.084)
+COEF = default_coefficients("chain_studless")
+SPEC = LineSpec(
+    (Segment(1910.0, MAT.w, MAT.ea, mass_per_length=MAT.mass_per_length, diameter=0.084),)
+)
+ZETA = 0.8
+
+
+def span() -> float:
+    z = DEPTH + FAIR_Z
+    return float(
+        brentq(lambda x: float(solve_line(SPEC, x, z).t_fairlead) - PRETENSION, 1700, 1900)
+    )
+
+
+def motion(t: np.ndarray, wf: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Fairlead x offset (m) and velocity (m/s)."""
+    w1, w2 = 2 * math.pi / 100.0, 2 * math.pi / 12.0
+    x = 5.0 * np.sin(w1 * t) + wf * np.sin(w2 * t)
+    v = 5.0 * w1 * np.cos(w1 * t) + wf * w2 * np.cos(w2 * t)
+    return x, v
+
+
+def stats(t: np.ndarray, ten: np.ndarray) -> dict[str, float]:
+    sel = t >= T_STAT - 1e-9
+    tt, y = t[sel], ten[sel]
+    cols = [np.ones_like(tt)]
+    for period in (100.0, 12.0):
+        w = 2 * math.pi / period
+        cols += [np.sin(w * tt), np.cos(w * tt)]
+    c, *_ = np.linalg.lstsq(np.stack(cols, -1), y, rcond=None)
+    return {
+        "mean": float(y.mean()),
+        "std": float(y.std()),
+        "max": float(y.max()),
+        "amp100": float(math.hypot(c[1], c[2])),
+        "amp12": float(math.hypot(c[3], c[4])),
+    }
+
+
+def dissipated_per_cycle(t: np.ndarray, force_x: np.ndarray, wf: float) -> tuple[float, float]:
+    """Work done on the line per 100 s cycle by the fairlead (total) and by its slow part, J."""
+    sel = t >= T_STAT - 1e-9
+    _, v = motion(t[sel], wf)
+    _, v_slow = motion(t[sel], 0.0)
+    f = force_x[sel]
+    n_cycles = (T_END - T_STAT) / 100.0
+    return (
+        float(np.trapezoid(-f * v, t[sel]) / n_cycles),
+        float(np.trapezoid(-f * v_slow, t[sel]) / n_cycles),
+    )
+
+
+def run_engine(n: int, members: int = 1, wf: float = 1.0, scheme: str = "verlet"):  # type: ignore[no-untyped-def]
+    """Returns t, fairlead tension, force x (first member), dt, relax s and wall time (s)."""
+    part = build_line(
+        SPEC, n_segments=n, diameter_m=0.084, cd_normal=COEF.cd_normal, cd_axial=COEF.cd_axial,
+        ca_normal=COEF.ca_normal, ca_axial=COEF.ca_axial, internal_damping=-ZETA,
+    )  # fmt: skip
+    x0 = span()
+    fl = np.tile([x0, 0.0, FAIR_Z], (members, 1, 1))
+    batch = LineBatch.create(
+        [SPEC], [part], [np.array([n])], [0.0, 0.0, -DEPTH], fl, depth=DEPTH, scheme=scheme
+    )
+    relax = batch.relax()
+    t = np.arange(0.0, T_END + 1e-9, DT_OUT)
+    ten = np.zeros((t.size, members))
+    fx = np.zeros(t.size)
+    ten[0] = np.linalg.norm(batch.fairlead_force, axis=-1)
+    fx[0] = batch.fairlead_force[0, 0]
+    dx, dv = motion(t, wf)
+    start = time.perf_counter()
+    for k in range(1, t.size):
+        p0 = np.tile([x0 + dx[k - 1], 0.0, FAIR_Z], (members, 1))
+        v0 = np.tile([dv[k - 1], 0.0, 0.0], (members, 1))
+        p1 = np.tile([x0 + dx[k], 0.0, FAIR_Z], (members, 1))
+        v1 = np.tile([dv[k], 0.0, 0.0], (members, 1))
+        batch._advance(hermite_path(p0, v0, p1, v1, DT_OUT), DT_OUT)
+        f = batch.fairlead_force
+        ten[k] = np.linalg.norm(f, axis=-1)
+        fx[k] = f[0, 0]
+    wall = time.perf_counter() - start
+    return t, ten[:, 0], fx, batch.dt, relax, wall, batch.lines.dt_stable
+
+
+def moordyn_input(n: int, dt: float, x0: float) -> str:
+    d_vol = MAT.hydro_diameter
+    ba = ZETA * 1910.0 / n * math.sqrt(MAT.ea * MAT.mass_per_length)
+    scale = 0.084 / d_vol  # our coefficients are on the nominal diameter
+    cdn, cdt = COEF.cd_normal * scale, COEF.cd_axial * scale
+    row = (
+        f"chain  {d_vol:.8g} {MAT.mass_per_length:.8g} {MAT.ea:.8g} {ba:.8g} 0 {cdn:.8g} "
+        f"{COEF.ca_normal} {cdt:.8g} {COEF.ca_axial}"
+    )
+    return f"""--------------------- MoorDyn Input File ------------------------------------
+FPSO single 84 mm chain (moorlab bench/dynamic_lines.py)
+----------------------- LINE TYPES ------------------------------------------
+TypeName   Diam    Mass/m     EA     BA/-zeta    EI   Cd     Ca     CdAx    CaAx
+(name)     (m)     (kg/m)     (N)    (N-s/-)    (N-m^2) (-)  (-)    (-)     (-)
+{row}
+---------------------------- POINTS -----------------------------------------
+ID  Attachment  X       Y     Z      Mass   Volume  CdA    Ca
+(-) (-)        (m)     (m)   (m)    (kg)   (m^3)   (m^2)  (-)
+1   Fixed      0       0     {-DEPTH}    0      0       0      0
+2   Coupled    {x0:.8f}  0     {FAIR_Z}     0      0       0      0
+---------------------------------- LINES ----------------------------------------
+ID   LineType  AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
+(-)   (-)       (-)      (-)      (m)       (-)     (-)
+1     chain      1        2       1910      {n}      -
+---------------------- OPTIONS -----------------------------------------
+{dt}    dtM
+3.0e6    kBot
+3.0e5    cBot
+{DEPTH}      WtrDpth
+1025     WtrDnsty
+9.80665  g
+RK2      tScheme
+------------------------- need this line -------------------------------------
+"""
+
+
+def run_moordyn(n: int, dt: float, wf: float = 1.0):  # type: ignore[no-untyped-def]
+    import moordyn  # type: ignore[import-not-found]
+
+    x0 = span()
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "line.txt"
+        path.write_text(moordyn_input(n, dt, x0))
+        cwd = os.getcwd()
+        os.chdir(tmp)  # MoorDyn writes its log and outputs next to the input
+        try:
+            sys.stdout.flush()
+            saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, 1)
+            try:
+                system = moordyn.Create(str(path))
+                moordyn.Init(system, np.array([x0, 0.0, FAIR_Z]), np.zeros(3))
+            finally:
+                os.dup2(saved, 1)
+                os.close(null)
+                os.close(saved)
+            t = np.arange(0.0, T_END + 1e-9, DT_OUT)
+            dx, dv = motion(t, wf)
+            ten, fx = np.zeros(t.size), np.zeros(t.size)
+            # MoorDyn prints every step to the C stdout: send it to /dev/null while timing.
+            sys.stdout.flush()
+            saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, 1)
+            try:
+                start = time.perf_counter()
+                for k in range(1, t.size):
+                    # The state at the START of the step (MoorDyn extrapolates it over dt).
+                    xk = np.array([x0 + dx[k - 1], 0.0, FAIR_Z])
+                    vk = np.array([dv[k - 1], 0.0, 0.0])
+                    f = np.asarray(moordyn.Step(system, xk, vk, t[k - 1], DT_OUT))
+                    ten[k], fx[k] = np.linalg.norm(f), f[0]
+                wall = time.perf_counter() - start
+            finally:
+                os.dup2(saved, 1)
+                os.close(null)
+                os.close(saved)
+            ten[0], fx[0] = ten[1], fx[1]
+            moordyn.Close(system)
+        finally:
+            os.chdir(cwd)
+    return t, ten, fx, wall
+
+
+def _median(fn, repeats: int = REPEATS):  # type: ignore[no-untyped-def]
+    out = [fn() for _ in range(repeats)]
+    walls = [o[-1] if not isinstance(o[-1], dict) else o[-2] for o in out]
+    return out[int(np.argsort(walls)[len(walls) // 2])], float(np.median(walls))
+
+
+def main() -> None:
+    try:
+        import moordyn  # type: ignore[import-not-found]  # noqa: F401
+
+        have_md = True
+    except ImportError:
+        have_md = False
+        print("moordyn is not installed (pip install moordyn): MoorDyn comparison skipped")
+    run_engine(20, members=1)  # compile (or load the cached kernel) before timing
+    print(f"FPSO 84 mm chain, span {span():.2f} m, {T_END:.0f} s simulated, stats over "
+          f"{T_STAT:.0f}-{T_END:.0f} s; loaded shared machine, medians of {REPEATS}")  # fmt: skip
+    md_dt = 0.002
+    for n in (20, 40, 80):
+        (t, ten, fx, dt, relax, _, stable), wall = _median(lambda n=n: run_engine(n))
+        s = stats(t, ten)
+        rate = n * T_END / wall
+        print(f"\nN={n}: moorlab Verlet dt {dt * 1e3:.2f} ms (stable: Verlet "
+              f"{stable['verlet'] * 1e3:.2f} ms, RK2 {stable['rk2'] * 1e3:.2f} ms), relaxed "
+              f"{relax:.0f} s; {rate:,.0f} segment-s/s ({T_END / wall:.0f}x real time)"
+              )  # fmt: skip
+        (t2, ten2, *_), wall2 = _median(lambda n=n: run_engine(n, scheme="rk2"))
+        s2 = stats(t2, ten2)
+        print(f"  moorlab RK2 at {0.8 * stable['rk2'] * 1e3:.2f} ms: {n * T_END / wall2:,.0f} "
+              f"segment-s/s; 12 s amplitude {s2['amp12'] / 1e3:.2f} kN "
+              f"({s2['amp12'] / s['amp12'] - 1:+.2%} vs Verlet)")  # fmt: skip
+        line = "  moorlab: " + ", ".join(f"{k} {v / 1e3:.2f} kN" for k, v in s.items())
+        print(line)
+        if have_md:
+            (tm, tenm, fxm, _), wallm = _median(lambda n=n: run_moordyn(n, md_dt))
+            sm = stats(tm, tenm)
+            print("  MoorDyn: " + ", ".join(f"{k} {v / 1e3:.2f} kN" for k, v in sm.items()))
+            print("  moorlab - MoorDyn: " + ", ".join(
+                f"{k} {s[k] / sm[k] - 1:+.2%}" for k in s))  # fmt: skip
+            rate_md = n * T_END / wallm
+            print(f"  MoorDyn RK2 dt {md_dt * 1e3:.1f} ms: {rate_md:,.0f} segment-s/s "
+                  f"({T_END / wallm:.0f}x real time); moorlab / MoorDyn speed "
+                  f"{rate / rate_md:.2f}x")  # fmt: skip
+    # Energy per slow cycle against Huse's quasi-static estimate.
+    n = 80
+    print(f"\nEnergy dissipated per 100 s cycle (N={n}), MJ:")
+    x0, z = span(), DEPTH + FAIR_Z
+    w_lf, w_wf = 2 * math.pi / 100.0, 2 * math.pi / 12.0
+    e_huse = huse_energy_per_cycle(
+        SPEC, x0, z, amplitude_m=5.0, omega_rad_s=w_lf, cd=COEF.cd_normal, diameter=0.084
+    )
+    sigma = math.sqrt(0.5 * (5.0 * w_lf) ** 2 + 0.5 * (1.0 * w_wf) ** 2)
+    b_comb = line_damping_coefficient(
+        SPEC, x0, z, velocity_std_m_s=sigma, cd=COEF.cd_normal, diameter=0.084
+    )
+    e_comb = math.pi * w_lf * 5.0**2 * b_comb
+    for wf in (0.0, 1.0):
+        t, ten, fx, *_ = run_engine(n, wf=wf)
+        total, slow = dissipated_per_cycle(t, fx, wf)
+        huse = e_huse if wf == 0.0 else e_comb
+        label = "slow only  " if wf == 0.0 else "slow + 12 s"
+        print(f"  {label}: dynamic total {total / 1e6:.3f}, on the slow motion {slow / 1e6:.3f}; "
+              f"Huse quasi-static {huse / 1e6:.3f}"
+              + (" (Gaussian LF+WF velocity, eq. 2)" if wf else " (eq. 1)"))  # fmt: skip
+    # Batch throughput: 10 members in one kernel call.
+    for members in (1, 10):
+        (_, _, _, dt, _, wall, _), _ = _median(lambda m=members: run_engine(40, members=m), 1)
+        print(f"batch of {members:2d} members, N=40: {members * 40 * T_END / wall:,.0f} "
+              f"segment-s/s in total")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
