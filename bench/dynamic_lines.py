@@ -100,8 +100,12 @@ def dissipated_per_cycle(t: np.ndarray, force_x: np.ndarray, wf: float) -> tuple
     )
 
 
-def run_engine(n: int, members: int = 1, wf: float = 1.0, scheme: str = "verlet"):  # type: ignore[no-untyped-def]
-    """Returns t, fairlead tension, force x (first member), dt, relax s and wall time (s)."""
+def run_engine(  # type: ignore[no-untyped-def]
+    n: int, members: int = 1, wf: float = 1.0, scheme: str = "auto", one_call: bool = True
+):
+    """Returns t, fairlead tension, force x (first member), dt, relax s, scheme, wall time (s)
+    and the stable steps. ``one_call``: the whole run in one kernel call (as
+    `simulate_prescribed`); else one call per 0.1 s step (as a vessel force element)."""
     part = build_line(
         SPEC, n_segments=n, diameter_m=0.084, cd_normal=COEF.cd_normal, cd_axial=COEF.cd_axial,
         ca_normal=COEF.ca_normal, ca_axial=COEF.ca_axial, internal_damping=-ZETA,
@@ -118,18 +122,23 @@ def run_engine(n: int, members: int = 1, wf: float = 1.0, scheme: str = "verlet"
     ten[0] = np.linalg.norm(batch.fairlead_force, axis=-1)
     fx[0] = batch.fairlead_force[0, 0]
     dx, dv = motion(t, wf)
+    pos = np.zeros((members, t.size, 3))
+    pos[..., 0], pos[..., 2] = x0 + dx, FAIR_Z
+    vel = np.zeros((members, t.size, 3))
+    vel[..., 0] = dv
     start = time.perf_counter()
-    for k in range(1, t.size):
-        p0 = np.tile([x0 + dx[k - 1], 0.0, FAIR_Z], (members, 1))
-        v0 = np.tile([dv[k - 1], 0.0, 0.0], (members, 1))
-        p1 = np.tile([x0 + dx[k], 0.0, FAIR_Z], (members, 1))
-        v1 = np.tile([dv[k], 0.0, 0.0], (members, 1))
-        batch._advance(hermite_path(p0, v0, p1, v1, DT_OUT), DT_OUT)
-        f = batch.fairlead_force
-        ten[k] = np.linalg.norm(f, axis=-1)
-        fx[k] = f[0, 0]
+    if one_call:
+        paths = hermite_path(pos[:, :-1], vel[:, :-1], pos[:, 1:], vel[:, 1:], DT_OUT)
+        f, _, _ = batch.advance_intervals(paths, DT_OUT)
+        ten[1:] = np.linalg.norm(f, axis=-1).T
+        fx[1:] = f[0, :, 0]
+    else:
+        for k in range(1, t.size):
+            f = batch.step(DT_OUT, pos[None, :, k], vel[None, :, k])[0]
+            ten[k] = np.linalg.norm(f, axis=-1)
+            fx[k] = f[0, 0]
     wall = time.perf_counter() - start
-    return t, ten[:, 0], fx, batch.dt, relax, wall, batch.lines.dt_stable
+    return t, ten[:, 0], fx, batch.dt, relax, batch.scheme, wall, batch.lines.dt_stable
 
 
 def moordyn_input(n: int, dt: float, x0: float) -> str:
@@ -217,7 +226,7 @@ def run_moordyn(n: int, dt: float, wf: float = 1.0):  # type: ignore[no-untyped-
 
 def _median(fn, repeats: int = REPEATS):  # type: ignore[no-untyped-def]
     out = [fn() for _ in range(repeats)]
-    walls = [o[-1] if not isinstance(o[-1], dict) else o[-2] for o in out]
+    walls = [o[-1] if not isinstance(o[-1], dict) else o[-2] for o in out]  # wall time
     return out[int(np.argsort(walls)[len(walls) // 2])], float(np.median(walls))
 
 
@@ -234,18 +243,21 @@ def main() -> None:
           f"{T_STAT:.0f}-{T_END:.0f} s; loaded shared machine, medians of {REPEATS}")  # fmt: skip
     md_dt = 0.002
     for n in (20, 40, 80):
-        (t, ten, fx, dt, relax, _, stable), wall = _median(lambda n=n: run_engine(n))
+        (t, ten, fx, dt, relax, scheme, _, stable), wall = _median(lambda n=n: run_engine(n))
         s = stats(t, ten)
         rate = n * T_END / wall
-        print(f"\nN={n}: moorlab Verlet dt {dt * 1e3:.2f} ms (stable: Verlet "
+        print(f"\nN={n}: moorlab {scheme} (auto) dt {dt * 1e3:.2f} ms (stable: Verlet "
               f"{stable['verlet'] * 1e3:.2f} ms, RK2 {stable['rk2'] * 1e3:.2f} ms), relaxed "
               f"{relax:.0f} s; {rate:,.0f} segment-s/s ({T_END / wall:.0f}x real time)"
               )  # fmt: skip
-        (t2, ten2, *_), wall2 = _median(lambda n=n: run_engine(n, scheme="rk2"))
-        s2 = stats(t2, ten2)
-        print(f"  moorlab RK2 at {0.8 * stable['rk2'] * 1e3:.2f} ms: {n * T_END / wall2:,.0f} "
-              f"segment-s/s; 12 s amplitude {s2['amp12'] / 1e3:.2f} kN "
-              f"({s2['amp12'] / s['amp12'] - 1:+.2%} vs Verlet)")  # fmt: skip
+        _, wall_s = _median(lambda n=n: run_engine(n, one_call=False))
+        print(f"  the same driven by one call per 0.1 s (vessel-step API): "
+              f"{n * T_END / wall_s:,.0f} segment-s/s")  # fmt: skip
+        for other in ("verlet", "rk2"):
+            (t2, ten2, _, dt2, *_), wall2 = _median(lambda n=n, o=other: run_engine(n, scheme=o))
+            s2 = stats(t2, ten2)
+            print(f"  {other} at {dt2 * 1e3:.2f} ms: {n * T_END / wall2:,.0f} segment-s/s; "
+                  f"12 s amplitude {s2['amp12'] / 1e3:.2f} kN")  # fmt: skip
         line = "  moorlab: " + ", ".join(f"{k} {v / 1e3:.2f} kN" for k, v in s.items())
         print(line)
         if have_md:
@@ -281,7 +293,7 @@ def main() -> None:
               + (" (Gaussian LF+WF velocity, eq. 2)" if wf else " (eq. 1)"))  # fmt: skip
     # Batch throughput: 10 members in one kernel call.
     for members in (1, 10):
-        (_, _, _, dt, _, wall, _), _ = _median(lambda m=members: run_engine(40, members=m), 1)
+        (*_, wall, _), _ = _median(lambda m=members: run_engine(40, members=m), 1)
         print(f"batch of {members:2d} members, N=40: {members * 40 * T_END / wall:,.0f} "
               f"segment-s/s in total")  # fmt: skip
 

@@ -171,15 +171,17 @@ def advance(
     scheme: int,
     fair_out: FloatArray,
     ten_out: FloatArray,
+    pos_out: FloatArray,
 ) -> None:
-    """Advance every line by ``n_steps`` steps of ``dt`` (s), in place.
+    """Advance every line over ``K`` intervals of ``n_steps`` steps of ``dt`` (s), in place.
 
     pos, vel, acc : (B, s_max+1, 3) node states (acc: the acceleration at the current state,
         needed by the Verlet scheme, updated); eps2 : (B, s_max).
-    path : (B, 4, 3), cubic coefficients of the fairlead position in the time since the start
-        of the call (m, m/s, m/s2, m/s3).
-    fair_out : (B, 3) the force of each line on its fairlead at the end, N; ten_out : (B, s_max)
-        segment tensions at the end, N.
+    path : (B, K, 4, 3), per interval the cubic coefficients of the fairlead position in the
+        time since the start of that interval (m, m/s, m/s2, m/s3).
+    fair_out : (B, K, 3) the force of each line on its fairlead at the end of each interval, N;
+    ten_out : (B, K, s_max) segment tensions then, N; pos_out : (B, K, s_max+1, 3) node
+        positions then, m, or (B, 0, s_max+1, 3) for none.
     """
     n_lines = pos.shape[0]
     s_max = seg.shape[1]
@@ -195,66 +197,72 @@ def advance(
         pf = np.empty(3)
         vf = np.empty(3)
         fair = np.empty(3)
-        _hermite(path[b], 0.0, pf, vf)
-        for j in range(3):
-            p[ns, j] = pf[j]
-            v[ns, j] = vf[j]
-        if scheme == SCHEME_VERLET:
-            vh = np.empty_like(v)
+        for kk in range(path.shape[1]):
+            _hermite(path[b, kk], 0.0, pf, vf)
+            for j in range(3):
+                p[ns, j] = pf[j]
+                v[ns, j] = vf[j]
+            if scheme == SCHEME_VERLET:
+                vh = np.empty_like(v)
+                if kk == 0:  # later intervals start from the previous interval's end state
+                    line_rhs(p, v, e2, ns, seg[b], node[b], env, cur[b], a, de2, ten, q, fair)
+                for step in range(n_steps):
+                    for i in range(1, ns):
+                        for j in range(3):
+                            vh[i, j] = v[i, j] + 0.5 * dt * a[i, j]
+                            p[i, j] += dt * vh[i, j]
+                    for k in range(ns):
+                        e2[k] += dt * de2[k]
+                    _hermite(path[b, kk], (step + 0.5) * dt, pf, vf)
+                    for j in range(3):
+                        vh[0, j] = 0.0
+                        vh[ns, j] = vf[j]
+                    _hermite(path[b, kk], (step + 1.0) * dt, pf, vf)
+                    for j in range(3):
+                        p[ns, j] = pf[j]
+                    line_rhs(p, vh, e2, ns, seg[b], node[b], env, cur[b], a, de2, ten, q, fair)
+                    for i in range(1, ns):
+                        for j in range(3):
+                            v[i, j] = vh[i, j] + 0.5 * dt * a[i, j]
+                    for j in range(3):
+                        v[ns, j] = vf[j]
+            else:
+                p1 = np.empty_like(p)
+                v1 = np.empty_like(v)
+                a1 = np.empty_like(a)
+                e21 = np.empty(s_max)
+                for step in range(n_steps):
+                    line_rhs(p, v, e2, ns, seg[b], node[b], env, cur[b], a, de2, ten, q, fair)
+                    p1[:] = p
+                    v1[:] = v
+                    for i in range(1, ns):
+                        for j in range(3):
+                            p1[i, j] = p[i, j] + 0.5 * dt * v[i, j]
+                            v1[i, j] = v[i, j] + 0.5 * dt * a[i, j]
+                    for k in range(ns):
+                        e21[k] = e2[k] + 0.5 * dt * de2[k]
+                    _hermite(path[b, kk], (step + 0.5) * dt, pf, vf)
+                    for j in range(3):
+                        p1[ns, j] = pf[j]
+                        v1[ns, j] = vf[j]
+                    line_rhs(p1, v1, e21, ns, seg[b], node[b], env, cur[b], a1, de2, ten, q, fair)
+                    for i in range(1, ns):
+                        for j in range(3):
+                            p[i, j] += dt * v1[i, j]
+                            v[i, j] += dt * a1[i, j]
+                    for k in range(ns):
+                        e2[k] += dt * de2[k]
+                    _hermite(path[b, kk], (step + 1.0) * dt, pf, vf)
+                    for j in range(3):
+                        p[ns, j] = pf[j]
+                        v[ns, j] = vf[j]
+            # Outputs (and the Verlet acceleration) at the final state.
             line_rhs(p, v, e2, ns, seg[b], node[b], env, cur[b], a, de2, ten, q, fair)
-            for step in range(n_steps):
-                for i in range(1, ns):
+            for j in range(3):
+                fair_out[b, kk, j] = fair[j]
+            for k in range(s_max):
+                ten_out[b, kk, k] = ten[k] if k < ns else 0.0
+            if pos_out.shape[1] > 0:
+                for i in range(ns + 1):
                     for j in range(3):
-                        vh[i, j] = v[i, j] + 0.5 * dt * a[i, j]
-                        p[i, j] += dt * vh[i, j]
-                for k in range(ns):
-                    e2[k] += dt * de2[k]
-                _hermite(path[b], (step + 0.5) * dt, pf, vf)
-                for j in range(3):
-                    vh[0, j] = 0.0
-                    vh[ns, j] = vf[j]
-                _hermite(path[b], (step + 1.0) * dt, pf, vf)
-                for j in range(3):
-                    p[ns, j] = pf[j]
-                line_rhs(p, vh, e2, ns, seg[b], node[b], env, cur[b], a, de2, ten, q, fair)
-                for i in range(1, ns):
-                    for j in range(3):
-                        v[i, j] = vh[i, j] + 0.5 * dt * a[i, j]
-                for j in range(3):
-                    v[ns, j] = vf[j]
-        else:
-            p1 = np.empty_like(p)
-            v1 = np.empty_like(v)
-            a1 = np.empty_like(a)
-            e21 = np.empty(s_max)
-            for step in range(n_steps):
-                line_rhs(p, v, e2, ns, seg[b], node[b], env, cur[b], a, de2, ten, q, fair)
-                p1[:] = p
-                v1[:] = v
-                for i in range(1, ns):
-                    for j in range(3):
-                        p1[i, j] = p[i, j] + 0.5 * dt * v[i, j]
-                        v1[i, j] = v[i, j] + 0.5 * dt * a[i, j]
-                for k in range(ns):
-                    e21[k] = e2[k] + 0.5 * dt * de2[k]
-                _hermite(path[b], (step + 0.5) * dt, pf, vf)
-                for j in range(3):
-                    p1[ns, j] = pf[j]
-                    v1[ns, j] = vf[j]
-                line_rhs(p1, v1, e21, ns, seg[b], node[b], env, cur[b], a1, de2, ten, q, fair)
-                for i in range(1, ns):
-                    for j in range(3):
-                        p[i, j] += dt * v1[i, j]
-                        v[i, j] += dt * a1[i, j]
-                for k in range(ns):
-                    e2[k] += dt * de2[k]
-                _hermite(path[b], (step + 1.0) * dt, pf, vf)
-                for j in range(3):
-                    p[ns, j] = pf[j]
-                    v[ns, j] = vf[j]
-        # Outputs (and the Verlet acceleration) at the final state.
-        line_rhs(p, v, e2, ns, seg[b], node[b], env, cur[b], a, de2, ten, q, fair)
-        for j in range(3):
-            fair_out[b, j] = fair[j]
-        for k in range(s_max):
-            ten_out[b, k] = ten[k] if k < ns else 0.0
+                        pos_out[b, kk, i, j] = p[i, j]

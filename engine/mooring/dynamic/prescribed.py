@@ -69,7 +69,7 @@ def simulate_prescribed(
     ea_dynamic: ArrayLike | None = None,
     relaxation_time_s: float = 100.0,
     relax_max_s: float = 600.0,
-    scheme: str = "verlet",
+    scheme: str = "auto",
     return_positions: bool = False,
     rho: float = 1025.0,
     g: float = 9.80665,
@@ -96,7 +96,7 @@ def simulate_prescribed(
     n_segments : int or list of int
         Lumped segments in total or per case segment (`model.build_line`).
     dt : float, optional
-        Explicit step, s; default half the stability limit of the scheme.
+        Explicit step, s; default 0.8 of the scheme's largest stable step.
     cd_normal, cd_axial, ca_normal, ca_axial, diameter_m, friction, internal_damping,
     ea_dynamic, relaxation_time_s
         Per case segment or scalar; see `model.build_line` and
@@ -107,8 +107,8 @@ def simulate_prescribed(
         Uniform current, m/s, earth frame.
     output_interval : float
         Output spacing, s.
-    scheme : "verlet" or "rk2"
-        See `engine.mooring.dynamic.kernel`.
+    scheme : "verlet", "rk2" or "auto"
+        See `engine.mooring.dynamic.kernel` and `LineBatch.create` (auto: the cheaper stable one).
     return_positions : bool
         Also return node positions and segment tensions at the output times.
 
@@ -179,23 +179,24 @@ def simulate_prescribed(
     pos_out = np.zeros((n_members, n_out, n + 1, 3)) if return_positions else None
     ten_out = np.zeros((n_members, n_out, n)) if return_positions else None
 
-    def record(k: int) -> None:
-        force[:, k] = batch.fairlead_force
-        anchor_t[:, k] = batch.tension[:, 0]
-        if pos_out is not None and ten_out is not None:
-            pos_out[:, k] = batch.pos[:, : n + 1]
-            ten_out[:, k] = batch.tension[:, :n]
-
     # Start on the path (the relaxation held the first sample; its velocity starts here).
-    batch.vel[:, n] = spline(t[0], 1)[:, 0]
-    record(0)
-    for k in range(1, n_out):
-        for j in range(sub):
-            ta = t_out[k - 1] + j * h
-            p0, v0 = spline(ta)[:, None], spline(ta, 1)[:, None]
-            p1, v1 = spline(ta + h)[:, None], spline(ta + h, 1)[:, None]
-            batch._advance(hermite_path(p0[:, 0], v0[:, 0], p1[:, 0], v1[:, 0], h), h)
-        record(k)
+    force[:, 0] = batch.fairlead_force
+    anchor_t[:, 0] = batch.tension[:, 0]
+    if pos_out is not None and ten_out is not None:
+        pos_out[:, 0] = batch.pos[:, : n + 1]
+        ten_out[:, 0] = batch.tension[:, :n]
+    # All intervals in one kernel call: sub-intervals of h inside each output interval.
+    ta = t[0] + h * np.arange((n_out - 1) * sub)
+    p0, v0 = spline(ta), spline(ta, 1)
+    p1, v1 = spline(ta + h), spline(ta + h, 1)
+    paths = hermite_path(p0, v0, p1, v1, h)  # (members, K, 4, 3)
+    fair, ten, pos = batch.advance_intervals(paths, h, record_positions=return_positions)
+    last = np.arange(sub - 1, (n_out - 1) * sub, sub)  # the sub-interval ending each output
+    force[:, 1:] = fair[:, last]
+    anchor_t[:, 1:] = ten[:, last, 0]
+    if pos_out is not None and ten_out is not None and pos is not None:
+        pos_out[:, 1:] = pos[:, last, : n + 1]
+        ten_out[:, 1:] = ten[:, last, :n]
     sq = (lambda a: a[0]) if single else (lambda a: a)
     return PrescribedResult(
         t=t_out - t[0],

@@ -102,7 +102,7 @@ class LineBatch:
         seabed_damping: float = 3.0e5,
         current: ArrayLike | None = None,
         dt: float | None = None,
-        scheme: str = "verlet",
+        scheme: str = "auto",
     ) -> LineBatch:
         """Lines on their quasi-static profiles, at rest.
 
@@ -111,9 +111,14 @@ class LineBatch:
         anchors : (n_lines, 3) or (batch, n_lines, 3); fairleads : (batch, n_lines, 3), m.
         current : (3,), (n_lines, 3) or (batch, n_lines, 3), m/s.
         dt : float, optional. Explicit step, s; default ``STEP_FRACTION`` of the stability limit.
+        scheme : "verlet", "rk2" or "auto" (the one with the larger stable step per right-hand
+            side evaluation: RK2 when strong internal damping lets it take more than twice
+            Verlet's step).
         """
-        if scheme not in SCHEMES:
-            raise EngineInputError(f"scheme must be one of {', '.join(SCHEMES)}; got {scheme!r}")
+        if scheme not in (*SCHEMES, "auto"):
+            raise EngineInputError(
+                f"scheme must be one of {', '.join(SCHEMES)} or auto; got {scheme!r}"
+            )
         fl = np.asarray(fairleads, float)
         if fl.ndim == 2:
             fl = fl[None]
@@ -142,6 +147,9 @@ class LineBatch:
                 p = initial_positions(specs[j], np.asarray(counts[j]), an[m, j], fl[m, j])
                 pos[m * n_lines + j, : p.shape[0]] = p
                 pos[m * n_lines + j, p.shape[0] :] = p[-1]
+        if scheme == "auto":  # the larger stable step per right-hand side (RK2 uses two)
+            stable = lines.dt_stable
+            scheme = "verlet" if stable["verlet"] >= 0.5 * stable["rk2"] else "rk2"
         step = STEP_FRACTION * lines.dt_stable[scheme] if dt is None else float(dt)
         if not step > 0:
             raise EngineInputError(f"dt must be > 0 s; got {dt}")
@@ -164,9 +172,27 @@ class LineBatch:
         return self.pos[idx, self.lines.n_seg].copy(), self.vel[idx, self.lines.n_seg].copy()
 
     def _advance(self, path: FloatArray, duration: float, alpha: float = 0.0) -> None:
+        """One interval of ``duration`` s along the Hermite ``path`` (B, 4, 3)."""
+        self.advance_intervals(path[:, None], duration, alpha=alpha)
+
+    def advance_intervals(
+        self, paths: FloatArray, duration: float, *, alpha: float = 0.0, record_positions=False
+    ) -> tuple[FloatArray, FloatArray, FloatArray | None]:
+        """Advance over ``K`` consecutive intervals of ``duration`` s in one kernel call.
+
+        paths : (B, K, 4, 3) per interval the fairlead's cubic coefficients (`hermite_path`),
+        continuous from one interval to the next. Returns the fairlead forces (B, K, 3), N, the
+        segment tensions (B, K, s_max), N, and optionally node positions (B, K, s_max+1, 3), m,
+        at the end of each interval.
+        """
         n_steps = max(int(math.ceil(duration / self.dt - 1e-9)), 1)
         env = self.lines.env.copy()
         env[mdl.E_ALPHA] = alpha
+        b, k = paths.shape[:2]
+        s_max = self.lines.seg.shape[1]
+        fair = np.zeros((b, k, 3))
+        ten = np.zeros((b, k, s_max))
+        pos = np.zeros((b, k if record_positions else 0, s_max + 1, 3))
         kernel.advance(
             self.pos,
             self.vel,
@@ -177,14 +203,18 @@ class LineBatch:
             self.lines.node,
             env,
             self.lines.current,
-            path,
+            np.ascontiguousarray(paths),
             duration / n_steps,
             n_steps,
             SCHEMES[self.scheme],
-            self.fairlead_force,
-            self.tension,
+            fair,
+            ten,
+            pos,
         )
-        self.time += duration
+        self.fairlead_force = fair[:, -1].copy()
+        self.tension = ten[:, -1].copy()
+        self.time += duration * k
+        return fair, ten, pos if record_positions else None
 
     def step(self, duration: float, fairlead_pos: ArrayLike, fairlead_vel: ArrayLike) -> FloatArray:
         """Advance by ``duration`` (s) to fairlead positions/velocities (batch, n_lines, 3)

@@ -153,11 +153,12 @@ def test_kernel_steps_equal_reference_steps(scheme: int) -> None:
         p_r, v_r, e_r, carry = _reference_step(lines, p_r, v_r, e_r, shifted, dt, scheme, carry)
     p_k, v_k, e_k = pos.copy(), vel.copy(), eps2.copy()
     acc = np.zeros_like(pos)
-    fair, ten = np.zeros((2, 3)), np.zeros(lines.seg.shape[:2])
+    fair, ten = np.zeros((2, 1, 3)), np.zeros((2, 1, lines.seg.shape[1]))
     kernel.advance(
         p_k, v_k, acc, e_k, lines.n_seg, lines.seg, lines.node, lines.env, lines.current,
-        path, dt, n_steps, scheme, fair, ten,
+        path[:, None], dt, n_steps, scheme, fair, ten, np.zeros((2, 0, pos.shape[1], 3)),
     )  # fmt: skip
+    fair, ten = fair[:, 0], ten[:, 0]
     for b in range(2):
         ns = int(lines.n_seg[b])
         np.testing.assert_allclose(p_k[b, : ns + 1], p_r[b, : ns + 1], rtol=1e-11, atol=1e-10)
@@ -197,3 +198,35 @@ def test_bad_inputs_name_the_input() -> None:
             [LineSpec((CHAIN,))], [part], [np.array([4])], [0, 0, -50.0], [[[50.0, 0, -20.0]]],
             depth=50.0, scheme="euler",
         )  # fmt: skip
+
+
+@pytest.mark.parametrize("scheme", ["verlet", "rk2"])
+def test_intervals_in_one_call_equal_separate_calls(scheme: str) -> None:
+    lines, pos, vel, eps2 = _batch(seed=3)
+    idx = np.arange(2)
+    fl = pos[idx, lines.n_seg]
+    h = 0.01
+    knots = [fl + np.array([0.05, 0.0, 0.02]) * k for k in range(4)]
+    vels = [np.array([[0.5, 0.0, 0.2]] * 2) * (1 + 0.1 * k) for k in range(4)]
+    paths = np.stack(
+        [hermite_path(knots[k], vels[k], knots[k + 1], vels[k + 1], h) for k in range(3)], axis=1
+    )
+
+    def fresh() -> LineBatch:
+        p = pos.copy()
+        p[idx, lines.n_seg] = fl
+        v = vel.copy()
+        v[idx, lines.n_seg] = vels[0]
+        return LineBatch(
+            lines, 1, 2, p, v, np.zeros_like(p), eps2.copy(), 0.002, scheme=scheme,
+            fairlead_force=np.zeros((2, 3)), tension=np.zeros(lines.seg.shape[:2]),
+        )  # fmt: skip
+
+    one = fresh()
+    fair, ten, _ = one.advance_intervals(paths, h)
+    sep = fresh()
+    for k in range(3):
+        sep._advance(paths[:, k], h)
+        np.testing.assert_allclose(fair[:, k], sep.fairlead_force, rtol=1e-10)
+    np.testing.assert_allclose(one.pos, sep.pos, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(ten[:, -1], sep.tension, rtol=1e-10)
