@@ -46,6 +46,7 @@ from engine.mooring.dynamic import (  # noqa: E402
 
 DEPTH, FAIR_Z, PRETENSION = 300.0, -20.0, 1010e3
 T_END, T_STAT, DT_OUT = 700.0, 100.0, 0.1
+MD_COUPLING = 0.01  # s, MoorDyn call interval (see run_moordyn)
 REPEATS = 3
 MAT = material("chain_studless", 0.084)
 COEF = default_coefficients("chain_studless")
@@ -197,7 +198,11 @@ def run_moordyn(n: int, dt: float, wf: float = 1.0):  # type: ignore[no-untyped-
                 os.dup2(saved, 1)
                 os.close(null)
                 os.close(saved)
-            t = np.arange(0.0, T_END + 1e-9, DT_OUT)
+            # MoorDyn moves a coupled point linearly from the given state over each call, and
+            # the path jumps back onto the true motion at the next call: with 0.1 s calls those
+            # jumps (about 1.4 mm at the 12 s motion's peak acceleration) excite the stiff axial
+            # modes and lower the 12 s tension amplitude by 4-5 %. Calls of 0.01 s remove that.
+            t = np.arange(0.0, T_END + 1e-9, MD_COUPLING)
             dx, dv = motion(t, wf)
             ten, fx = np.zeros(t.size), np.zeros(t.size)
             # MoorDyn prints every step to the C stdout: send it to /dev/null while timing.
@@ -210,7 +215,7 @@ def run_moordyn(n: int, dt: float, wf: float = 1.0):  # type: ignore[no-untyped-
                     # The state at the START of the step (MoorDyn extrapolates it over dt).
                     xk = np.array([x0 + dx[k - 1], 0.0, FAIR_Z])
                     vk = np.array([dv[k - 1], 0.0, 0.0])
-                    f = np.asarray(moordyn.Step(system, xk, vk, t[k - 1], DT_OUT))
+                    f = np.asarray(moordyn.Step(system, xk, vk, t[k - 1], MD_COUPLING))
                     ten[k], fx[k] = np.linalg.norm(f), f[0]
                 wall = time.perf_counter() - start
             finally:
@@ -221,7 +226,8 @@ def run_moordyn(n: int, dt: float, wf: float = 1.0):  # type: ignore[no-untyped-
             moordyn.Close(system)
         finally:
             os.chdir(cwd)
-    return t, ten, fx, wall
+    every = int(round(DT_OUT / MD_COUPLING))
+    return t[::every], ten[::every], fx[::every], wall
 
 
 def _median(fn, repeats: int = REPEATS):  # type: ignore[no-untyped-def]
@@ -267,7 +273,8 @@ def main() -> None:
             print("  moorlab - MoorDyn: " + ", ".join(
                 f"{k} {s[k] / sm[k] - 1:+.2%}" for k in s))  # fmt: skip
             rate_md = n * T_END / wallm
-            print(f"  MoorDyn RK2 dt {md_dt * 1e3:.1f} ms: {rate_md:,.0f} segment-s/s "
+            print(f"  MoorDyn RK2 dt {md_dt * 1e3:.1f} ms, calls every {MD_COUPLING} s: "
+                  f"{rate_md:,.0f} segment-s/s "
                   f"({T_END / wallm:.0f}x real time); moorlab / MoorDyn speed "
                   f"{rate / rate_md:.2f}x")  # fmt: skip
     # Energy per slow cycle against Huse's quasi-static estimate.

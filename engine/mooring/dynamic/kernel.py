@@ -5,7 +5,7 @@ line's nodes, so a whole time step of a line stays in registers and cache; a sin
 advances every line of a batch (lines x members) over many sub-steps, with the fairlead moving
 on a cubic Hermite path per line. Two explicit schemes:
 
-* ``SCHEME_VERLET`` (default): velocity Verlet (kick-drift-kick) with the acceleration of the
+* ``SCHEME_VERLET``: velocity Verlet (kick-drift-kick) with the acceleration of the
   end of a step reused for the next one, one right-hand side per step. Symplectic and second
   order for the conservative forces (energy of an undamped line oscillates, it does not drift);
   the velocity-dependent forces (drag, internal and seabed damping) are evaluated with the
@@ -14,6 +14,11 @@ on a cubic Hermite path per line. Two explicit schemes:
 * ``SCHEME_RK2``: the explicit midpoint rule (MoorDyn's default RK2), two right-hand sides per
   step, second order for every force, but it only stays stable with some damping of the highest
   modes (its amplification on the imaginary axis exceeds 1).
+
+`engine.mooring.dynamic.state.LineBatch` picks by default the scheme with the larger stable step
+per right-hand side (`engine.mooring.dynamic.stability`): Verlet for lightly damped lines, RK2
+when a strong internal damping (MoorDyn's usual zeta = 0.8 of the segment mode) lets RK2 take
+more than twice Verlet's step (FPSO chain at 80 segments: 13.0 ms against 5.8 ms).
 
 ``cache=True`` keeps the compiled code on disk between processes.
 
