@@ -33,12 +33,22 @@ NO_DRAG = {"cd_normal": 0.0, "cd_axial": 0.0, "ca_normal": 0.0, "ca_axial": 0.0}
 
 
 def _batch(
-    spec: LineSpec, counts: list[int], pos: np.ndarray, dt: float | None = None, **kw: object
+    spec: LineSpec,
+    counts: list[int],
+    pos: np.ndarray,
+    dt: float | None = None,
+    *,
+    depth: float = 1e4,
+    current: list[float] | None = None,
+    **kw: object,
 ) -> LineBatch:
-    """A one-line batch with the given node positions, at rest, far above the seabed."""
+    """A one-line batch with the given node positions, at rest (far above the seabed unless
+    ``depth`` is given)."""
     args = {"diameter_m": 0.1, "internal_damping": 0.0, **NO_DRAG, **kw}
     part = build_line(spec, n_segments=counts, **args)  # type: ignore[arg-type]
-    lines = stack_lines([part], depth=1e4, seabed_stiffness=3e6, seabed_damping=3e5)
+    lines = stack_lines(
+        [part], depth=depth, seabed_stiffness=3e6, seabed_damping=3e5, current=current
+    )
     p = pos[None].astype(float).copy()
     step = 0.8 * lines.dt_stable["verlet"] if dt is None else dt
     return LineBatch(
@@ -61,11 +71,17 @@ def _period(t: np.ndarray, y: np.ndarray) -> float:
     return float(np.diff(tc).mean())
 
 
-def test_axial_frequency_of_bar_with_tip_mass() -> None:
+@pytest.mark.parametrize("two_stiffness", [False, True])
+def test_axial_frequency_of_bar_with_tip_mass(two_stiffness: bool) -> None:
+    """Two-stiffness bar: static EA/3, dynamic EA, relaxation 1000 s; at omega tau ~ 8600 the
+    bar vibrates with the dynamic stiffness (the standard linear solid's fast limit)."""
     L, m, ea, tip_mass, n = 100.0, 100.0, 1e8, 1e4, 50
     ea_soft, l_soft, f0 = 1e3, 1.0, 1e5  # a soft spring pretensions the tip
     k_soft = ea_soft / l_soft
-    bar = Segment(L, 0.0, ea, mass_per_length=m)
+    extra: dict[str, object] = {}
+    if two_stiffness:
+        extra = {"ea_dynamic": [ea, np.nan], "relaxation_time_s": 1000.0}
+    bar = Segment(L, 0.0, ea / 3.0 if two_stiffness else ea, mass_per_length=m)
     soft = Segment(l_soft, 0.0, ea_soft, mass_per_length=1e-6)
     spec = LineSpec((bar, soft), (0.0,))
     c = math.sqrt(ea / m)
@@ -82,7 +98,9 @@ def test_axial_frequency_of_bar_with_tip_mass() -> None:
     pos = np.zeros((n + 2, 3))
     pos[: n + 1, 0] = x * (1.0 + eps0) + amp * np.sin(beta * x) / math.sin(beta * L)
     pos[n + 1, 0] = L * (1 + eps0) + l_soft + f0 / k_soft
-    batch = _batch(spec, [n, 1], pos, joint_mass_kg=[tip_mass])
+    batch = _batch(spec, [n, 1], pos, joint_mass_kg=[tip_mass], **extra)
+    if two_stiffness:  # start on the dynamic spring: the Kelvin-Voigt element unstrained
+        batch.eps2[:] = 0.0
     period = 2.0 * math.pi / omega
     t, tip = [], []
     h = period / 200
@@ -92,7 +110,8 @@ def test_axial_frequency_of_bar_with_tip_mass() -> None:
         tip.append(batch.pos[0, n, 0])
     measured = _period(np.array(t), np.array(tip))
     err = measured / period - 1.0
-    print(f"\nbar with tip mass: period {measured:.6f} s, closed form {period:.6f} s, {err:+.4%}")
+    print(f"\nbar with tip mass (two stiffness: {two_stiffness}): period {measured:.6f} s, "
+          f"closed form {period:.6f} s, {err:+.4%}")  # fmt: skip
     assert abs(err) < 0.005
 
 
@@ -118,19 +137,23 @@ def test_first_transverse_mode_of_taut_string() -> None:
     assert abs(err) < 0.002
 
 
-@pytest.mark.parametrize("direction", ["normal", "tangential"])
+@pytest.mark.parametrize("direction", ["normal", "tangential", "normal_in_current"])
 def test_terminal_velocity_under_drag(direction: str) -> None:
+    """In a horizontal current the node takes up the current's velocity while it falls at the
+    still-water terminal velocity."""
     w, m, d, cdn, cdt = 100.0, 30.0, 0.1, 1.2, 0.5
     spec = LineSpec((Segment(100.0, w, 1e6, mass_per_length=m),))
-    if direction == "normal":  # tangent horizontal: the node falls across the line
+    current = [0.4, -0.3, 0.0] if direction == "normal_in_current" else None
+    if direction != "tangential":  # tangent horizontal: the node falls across the line
         pos = np.array([[0.0, 0.0, 0.0], [0.5, 0.0, -1.0], [1.0, 0.0, 0.0]])
         drag = 0.5 * 1025.0 * cdn * d * 50.0  # two half segments of 25 m
     else:  # tangent vertical: the node falls along the line
         pos = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 0.0, -2.0]])
         drag = 0.5 * 1025.0 * cdt * math.pi * d * 50.0
     batch = _batch(
-        spec, [2], pos, cd_normal=cdn, cd_axial=cdt, ca_normal=1.0, ca_axial=0.5, diameter_m=d
-    )
+        spec, [2], pos, cd_normal=cdn, cd_axial=cdt, ca_normal=1.0, ca_axial=0.5, diameter_m=d,
+        current=current,
+    )  # fmt: skip
     for _ in range(20):
         _hold(batch, 1.0)
     v = -batch.vel[0, 1, 2]
@@ -138,6 +161,34 @@ def test_terminal_velocity_under_drag(direction: str) -> None:
     print(f"\nterminal velocity ({direction}): {v:.6f} m/s, closed form {expected:.6f} m/s")
     assert batch.pos[0, 1, 2] > -45.0  # still slack: no tension acted
     assert v == pytest.approx(expected, rel=1e-4)
+    if current is not None:
+        # Across the line (y) the relative velocity decays fast (its drag scales with the whole
+        # normal relative speed); along it (x, tangential drag D_t |u| u alone) it decays as
+        # u(t) = U / (1 + U t D_t / M_t), M_t the node's mass plus tangential added mass.
+        d_t = 0.5 * 1025.0 * cdt * math.pi * d * 50.0
+        m_t = m * 50.0 + (m - w / 9.80665) * 0.5 * 50.0
+        u_x = current[0] / (1.0 + current[0] * 20.0 * d_t / m_t)
+        assert batch.vel[0, 1, 1] == pytest.approx(current[1], rel=1e-6)
+        assert current[0] - batch.vel[0, 1, 0] == pytest.approx(u_x, rel=1e-3)
+
+
+def test_seabed_friction_stops_a_sliding_node_in_the_coulomb_distance() -> None:
+    """A node sliding on the seabed at v0 stops after ``v0**2 / (2 mu w/m)`` (Coulomb friction
+    ``mu`` times the seabed reaction = its weight; the ramp below 0.01 m/s adds ~1e-5 m)."""
+    w, m, mu, v0, depth = 1000.0, 120.0, 0.5, 1.0, 10.0
+    spec = LineSpec((Segment(100.0, w, 1e6, mass_per_length=m),))
+    pen = w * 50.0 / (3e6 * 0.1 * 50.0)  # seabed spring carrying the node's weight
+    pos = np.array([[0.0, 0.0, -depth], [0.5, 0.0, -depth - pen], [1.0, 0.0, -depth]])
+    batch = _batch(spec, [2], pos, depth=depth, friction=mu)
+    batch.vel[0, 1, 0] = v0
+    x0 = batch.pos[0, 1, 0]
+    for _ in range(10):
+        _hold(batch, 0.1)
+    slid = batch.pos[0, 1, 0] - x0
+    expected = v0**2 / (2.0 * mu * w / m)
+    print(f"\nfriction: slid {slid:.5f} m, Coulomb {expected:.5f} m")
+    assert abs(batch.vel[0, 1, 0]) < 1e-3
+    assert slid == pytest.approx(expected, rel=0.01)
 
 
 def _energy(batch: LineBatch) -> float:
