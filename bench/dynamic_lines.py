@@ -304,6 +304,38 @@ def main() -> None:
         print(f"batch of {members:2d} members, N=40: {members * 40 * T_END / wall:,.0f} "
               f"segment-s/s in total")  # fmt: skip
 
+    for n in (40, 80):
+        nine_lines(n)
+
+
+def nine_lines(n: int, duration: float = 600.0) -> None:
+    """Nine FPSO chains (40 deg apart, the 84 mm line's properties) driven together through
+    the vessel-step API at 0.1 s, the first-order part of the FPSO case; prints the wall time
+    extrapolated to one 3-hour seed."""
+    part = build_line(
+        SPEC, n_segments=n, diameter_m=0.084, cd_normal=COEF.cd_normal, cd_axial=COEF.cd_axial,
+        ca_normal=COEF.ca_normal, ca_axial=COEF.ca_axial, internal_damping=-ZETA,
+    )  # fmt: skip
+    x0 = span()
+    ang = np.deg2rad(np.arange(9) * 40.0)
+    anchors = np.stack([-x0 * np.cos(ang), -x0 * np.sin(ang), np.full(9, -DEPTH)], -1)
+    fl = np.zeros((1, 9, 3))
+    fl[..., 2] = FAIR_Z
+    batch = LineBatch.create([SPEC] * 9, [part] * 9, [np.array([n])] * 9, anchors, fl, depth=DEPTH)
+    batch.relax()
+    t = np.arange(0.0, duration + 1e-9, DT_OUT)
+    dx, dv = motion(t)
+    start = time.perf_counter()
+    for k in range(1, t.size):
+        p, v = fl.copy(), np.zeros_like(fl)
+        p[..., 0] += dx[k]
+        v[..., 0] = dv[k]
+        batch.step(DT_OUT, p, v)
+    wall = time.perf_counter() - start
+    print(f"9 lines x {n} segments, vessel-step API every {DT_OUT} s ({batch.scheme}, dt "
+          f"{batch.dt * 1e3:.2f} ms): {duration:.0f} s in {wall:.2f} s, one 3-hour seed "
+          f"~{wall * 10800.0 / duration:.0f} s")  # fmt: skip
+
 
 if __name__ == "__main__":
     main()
