@@ -346,7 +346,7 @@ class RadiationStateSpace:
     """The memory of all pairs as one linear system ``z' = A z + B x'``, ``mu = C z`` (D = 0).
 
     a (n_z, n_z) 1/s block diagonal; b (n_z, 6) 1/s; c (6, n_z) units of K; pairs: the fits
-    (the pair (i, j) drives force i from velocity j; symmetric pairs share one fit).
+    (the pair (i, j) drives force i from velocity j; (i, j) and (j, i) are fitted apart).
     ``mu`` is the memory force to SUBTRACT: ``(M + A_inf) x'' = -mu - C x + F``.
     """
 
@@ -369,9 +369,7 @@ class RadiationStateSpace:
         """K_fit(j omega) (n_w, 6, 6)."""
         out = np.zeros((np.size(omega), 6, 6), complex)
         for p in self.pairs:
-            r = p.response(omega)
-            out[:, p.i, p.j] = r
-            out[:, p.j, p.i] = r
+            out[:, p.i, p.j] = p.response(omega)
         return out
 
     def added_mass_damping(self, omega: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -420,14 +418,12 @@ def fit_radiation_state_space(
         raise EngineInputError("added_mass_inf must be finite (use ogilvie_added_mass_inf)")
     k_all = b + 1j * w[:, None, None] * (a_w - a_inf)
     fits = []
-    for i, j in significant_pairs(b):
-        kij = 0.5 * (k_all[:, i, j] + k_all[:, j, i])
-        fits.append(fit_pair(w, kij, i=i, j=j, max_order=max_order, tol=tol))
-    blocks = []
-    for p in fits:
-        blocks.append((p, p.i, p.j))
-        if p.i != p.j:
-            blocks.append((p, p.j, p.i))
+    for i, j in significant_pairs(b):  # both (i, j) and (j, i): BEM data are not exactly
+        for fi, vj in {(i, j), (j, i)}:  # symmetric, and the small coupled motions feel it
+            kij = k_all[:, fi, vj]
+            fits.append(fit_pair(w, kij, i=fi, j=vj, max_order=max_order, tol=tol))
+    fits.sort(key=lambda p: (p.i, p.j))
+    blocks = [(p, p.i, p.j) for p in fits]
     n_z = sum(p.order for p, _, _ in blocks)
     am = np.zeros((n_z, n_z))
     bm = np.zeros((n_z, 6))

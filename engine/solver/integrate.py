@@ -125,3 +125,70 @@ def hermite(ys: FloatArray, dys: FloatArray, dt: float, t: FloatArray) -> FloatA
     out = h00 * ys[i] + h10 * dt * dys[i] + h01 * ys[i + 1] + h11 * dt * dys[i + 1]
     out[on_step] = ys[i[on_step]]
     return out
+
+
+Record = Callable[[int, FloatArray], FloatArray]
+
+
+def rk4_sampled(
+    rhs: Rhs,
+    y0: FloatArray,
+    dt: float,
+    n_steps: int,
+    sample_every: int,
+    *,
+    record: Record | None = None,
+    record_rows: int = 0,
+    progress: ProgressCallback | None = None,
+    cancel: CancelCheck | None = None,
+    every: int = 500,
+) -> tuple[FloatArray, FloatArray | None]:
+    """RK4 as :func:`rk4`, keeping the state only every ``sample_every`` steps (memory bounded
+    for long runs with many states), and optionally ``record(j, y)`` (record_rows, *S) at the
+    kept states (a force that is not a function of the state alone, e.g. a load series at the
+    instantaneous heading).
+
+    Returns
+    -------
+    ys : (n_steps // sample_every + 1, n_state, *S) the states at steps 0, sample_every, ...
+    rec : (same first axis, record_rows, *S) or None
+    """
+    every = max(int(every), 1)
+    m = max(int(sample_every), 1)
+    n_keep = n_steps // m + 1
+    ys = np.empty((n_keep,) + y0.shape)
+    rec = None if record is None else np.empty((n_keep, record_rows) + y0.shape[1:])
+    y = np.array(y0, dtype=float)
+    h2, h6 = 0.5 * dt, dt / 6.0
+    for k in range(n_steps):
+        j = 2 * k
+        if k % m == 0:
+            ys[k // m] = y
+            if rec is not None and record is not None:
+                rec[k // m] = record(j, y)
+        k1 = rhs(y, j)
+        k2 = rhs(y + h2 * k1, j + 1)
+        k3 = rhs(y + h2 * k2, j + 1)
+        k4 = rhs(y + dt * k3, j + 2)
+        y = y + h6 * (k1 + k4 + 2.0 * (k2 + k3))
+        if (k + 1) % every == 0:
+            if not np.all(np.isfinite(y)):
+                raise ConvergenceError(
+                    f"the state became non-finite by t = {(k + 1) * dt:g} s: the time step "
+                    f"dt = {dt:g} s is too large for this problem, or a load blew up"
+                )
+            if cancel is not None and cancel():
+                raise SimulationCancelled(
+                    f"simulation cancelled at t = {(k + 1) * dt:g} s of {n_steps * dt:g} s"
+                )
+            if progress is not None:
+                progress((k + 1) / n_steps, f"step {k + 1} of {n_steps}")
+    if n_steps % m == 0:
+        ys[-1] = y
+        if rec is not None and record is not None:
+            rec[-1] = record(2 * n_steps, y)
+    if not np.all(np.isfinite(y)):
+        raise ConvergenceError(f"the state became non-finite (dt = {dt:g} s too large?)")
+    if progress is not None and n_steps % every != 0:
+        progress(1.0, f"step {n_steps} of {n_steps}")
+    return ys, rec
