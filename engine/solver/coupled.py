@@ -22,10 +22,12 @@ are second order and dropped), ``eta_v = (0, 0, z, phi, theta, 0)`` and C the da
 hydrostatic matrix plus a user matrix. The memory acts on the body velocity (Fossen 2005:
 ``delta nu = nu - U e1`` with U = 0), so the same term gives the wave-frequency radiation damping
 and, through ``K(j w) -> j w (A(0) - A_inf)`` at low frequency, the low-frequency added mass: one
-equation for the whole band. The first-order excitation is evaluated at the instantaneous
-relative heading (:mod:`engine.solver.excitation`); mooring, current, wind, drift, damping and
-external loads are force elements (:mod:`engine.solver.elements`). Viscous damping (linear and
-quadratic per DOF) is given as elements too (:class:`~engine.solver.elements.LinearDamping`,
+equation for the whole band. The first-order excitation is evaluated at the relative heading
+of the low-frequency heading psi_f, a first-order low-pass filter of psi
+(``CoupledProblem.heading_filter_s``, one more state; :mod:`engine.solver.excitation`);
+mooring, current, wind, drift, damping and external loads are force elements
+(:mod:`engine.solver.elements`). Viscous damping (linear and quadratic per DOF) is given as
+elements too (:class:`~engine.solver.elements.LinearDamping`,
 :class:`~engine.solver.elements.QuadraticDamping`).
 
 Step rule: ``dt = T_min / steps_per_period`` (default 20) with T_min the smallest of the period
@@ -82,6 +84,7 @@ DOF_CHANNELS = ("x", "y", "z", "roll", "pitch", "heading")
 DOF_CHANNEL_UNITS = ("m", "m", "m", "rad", "rad", "rad")
 VELOCITY_CHANNELS = ("u", "v", "w", "p", "q", "r")
 STEPS_PER_PERIOD = 20
+N_VESSEL = 13  # eta (6), nu (6), the filtered heading
 
 
 @dataclass(frozen=True, eq=False)
@@ -105,6 +108,11 @@ class CoupledProblem:
     initial_position, initial_velocity : (6,) or (n_batch, 6), see the module docstring.
     reference_position : (3,) X, Y, psi where the wave phases are taken (default member 0's
         initial X, Y, psi).
+    heading_filter_s : time constant (s) of the low-pass filter ``psi_f' = (psi - psi_f) / T``
+        giving the heading at which the first-order excitation is evaluated (the SIMO/OrcaFlex
+        practice of wave loads at the low-frequency heading: at the TOTAL heading the WF yaw
+        times dX/dbeta adds a spurious mean force, a 10 deg mean yaw on a free box barge in
+        quartering seas); 0: the instantaneous total heading.
     excitation_bin_rad : heading-bin spacing of the excitation synthesis, rad.
     fit_tol, fit_max_order : of the state-space fit.
     """
@@ -123,6 +131,7 @@ class CoupledProblem:
     initial_velocity: FloatArray = field(default_factory=lambda: np.zeros(6))
     reference_position: FloatArray | None = None
     excitation_bin_rad: float = math.radians(5.0)
+    heading_filter_s: float = 100.0
     fit_tol: float = 0.01
     fit_max_order: int = 10
 
@@ -215,7 +224,7 @@ class _Layout:
 
     @property
     def n_state(self) -> int:
-        return 12 + self.n_rad + sum(s.stop - s.start for s in self.el_slices)
+        return N_VESSEL + self.n_rad + sum(s.stop - s.start for s in self.el_slices)
 
 
 class CoupledModel:
@@ -236,7 +245,7 @@ class CoupledModel:
         self.elements = list(elements)
         self.dh = dh
         n_rad = 0 if radiation is None else radiation.n_states
-        slices, k = [], 12 + n_rad
+        slices, k = [], N_VESSEL + n_rad
         for e in self.elements:
             slices.append(slice(k, k + e.n_states))
             k += e.n_states
@@ -244,6 +253,8 @@ class CoupledModel:
         # the rigid-body Coriolis term uses M_RB (surge, sway, yaw): set by build_coupled_model
         self.m_rb3: FloatArray = np.zeros((3, 3))
         self.excitation: ExcitationSeries | None = None
+        self.heading_rate = 0.0  # 1 / heading_filter_s (0: psi_f stays; see rhs)
+        self.heading_instant = False
         self._c_v = np.ascontiguousarray(stiffness[:, 2:5])  # only z, roll, pitch restore
 
     def state(self, y: FloatArray, j: int | None, t: float | FloatArray) -> VesselState:
@@ -266,13 +277,13 @@ class CoupledModel:
         c, s = np.cos(psi), np.sin(psi)
         tau = -(self._c_v @ y[2:5])
         if self.excitation is not None:
-            tau += self.excitation.at(j, psi)
+            tau += self.excitation.at(j, psi if self.heading_instant else y[12])
         out = np.empty_like(y)
         n_rad = self.layout.n_rad
         if self.radiation is not None and n_rad:
-            xr = y[12 : 12 + n_rad]
+            xr = y[N_VESSEL : N_VESSEL + n_rad]
             tau -= self.radiation.c @ xr
-            out[12 : 12 + n_rad] = self.radiation.a @ xr + self.radiation.b @ nu
+            out[N_VESSEL : N_VESSEL + n_rad] = self.radiation.a @ xr + self.radiation.b @ nu
         forces, rates = self.element_forces(st, y)
         for f in forces:
             tau += f
@@ -292,6 +303,7 @@ class CoupledModel:
         out[2:5] = nu[2:5]
         out[5] = r
         out[6:12] = self.m_inv @ tau
+        out[12] = (psi - y[12]) * self.heading_rate
         return out
 
 
@@ -324,6 +336,11 @@ def build_coupled_model(
     if problem.extra_stiffness is not None:
         stiff = stiff + _mat66("extra_stiffness", problem.extra_stiffness)
     model = CoupledModel(mass, stiff, rad, list(problem.elements), dh)
+    tf = float(problem.heading_filter_s)
+    if not (math.isfinite(tf) and tf >= 0):
+        raise EngineInputError(f"heading_filter_s must be >= 0 (s), got {tf!r}")
+    model.heading_instant = tf == 0
+    model.heading_rate = 0.0 if tf == 0 else 1.0 / tf
     model.m_rb3 = m_rb[np.ix_((0, 1, 5), (0, 1, 5))]
     return model, rad, source
 
@@ -340,6 +357,7 @@ def _initial_state(problem: CoupledProblem, model: CoupledModel) -> FloatArray:
     y0 = np.zeros((model.layout.n_state, n))
     y0[:6] = q.T
     y0[6:12] = v.T
+    y0[12] = q.T[5]
     for e, sl in zip(model.elements, model.layout.el_slices, strict=True):
         if sl.stop > sl.start:
             y0[sl] = e.initial_state(n)
@@ -403,8 +421,11 @@ def choose_coupled_dt(
     return output_interval / math.ceil(output_interval / target - 1e-9), what
 
 
-def _record_excitation(exc: ExcitationSeries) -> Callable[[int, FloatArray], FloatArray]:
-    return lambda j, y: exc.at(j, y[5])
+def _record_excitation(model: CoupledModel) -> Callable[[int, FloatArray], FloatArray]:
+    exc = model.excitation
+    assert exc is not None
+    row = 5 if model.heading_instant else 12  # as CoupledModel.rhs
+    return lambda j, y: exc.at(j, y[row])
 
 
 def simulate_coupled(
@@ -470,7 +491,7 @@ def simulate_coupled(
         dt,
         n_steps,
         every_out,
-        record=None if model.excitation is None else _record_excitation(model.excitation),
+        record=None if model.excitation is None else _record_excitation(model),
         record_rows=6,
         progress=progress,
         cancel=cancel,
@@ -511,6 +532,7 @@ def _channels(
 
     for k, (n, unit) in enumerate(zip(DOF_CHANNELS, DOF_CHANNEL_UNITS, strict=True)):
         add(f"vessel.{n}", ys[:, k], unit, f"{n} of the reference point (coupled)")
+    add("vessel.heading.lf", ys[:, 12], "rad", "low-pass filtered heading (wave loads)")
     for k, n in enumerate(VELOCITY_CHANNELS):
         unit = "m/s" if k < 3 else "rad/s"
         add(f"vessel.{n}", ys[:, 6 + k], unit, f"body velocity {n}")
@@ -519,7 +541,7 @@ def _channels(
             add(f"force.excitation.{sfx}", exc[:, k], unit, "first-order wave excitation")
     n_rad = model.layout.n_rad
     if model.radiation is not None and n_rad:
-        mu = np.einsum("ij,tjb->tib", model.radiation.c, ys[:, 12 : 12 + n_rad])
+        mu = np.einsum("ij,tjb->tib", model.radiation.c, ys[:, N_VESSEL : N_VESSEL + n_rad])
         for k, (sfx, unit) in enumerate(zip(DOF_SUFFIXES, DOF_UNITS, strict=True)):
             add(f"force.radiation.{sfx}", -mu[:, k], unit, "radiation memory force")
     y_t = np.moveaxis(ys, 1, 0)  # (n_state, n_t, B)
