@@ -371,7 +371,7 @@ def max_rate(model: CoupledModel, y0: FloatArray) -> float:
     central differences, the wave excitation off (state-independent)."""
     exc, model.excitation = model.excitation, None
     try:
-        y = np.array(y0[:, :1], dtype=float)
+        y = np.array(y0, dtype=float)  # the whole batch (elements hold per-member data)
         n = y.shape[0]
         jac = np.empty((n, n))
         for i in range(n):
@@ -459,7 +459,7 @@ def simulate_coupled(
     model, rad, _ = build_coupled_model(problem, 1.0)
     y0 = _initial_state(problem, model)
     for e in elements.values():  # a provisional grid for the Jacobian
-        e.bind(np.zeros(2), np.ones(2))
+        e.bind(np.array([0.0, 1.0]), np.ones(2))
     rate = max_rate(model, y0)
     oi = float(settings.output_interval_s)
     dt, what = choose_coupled_dt(

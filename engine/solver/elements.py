@@ -202,7 +202,9 @@ class LowFrequencyLoads(ElementBase):
         mooring may be None when a :class:`QuasiStaticMooring` carries the lines).
     series : the problem's state-independent series on the loop's half-step grid (from
         :func:`engine.solver.setup.series`), set by :meth:`bind` through ``make_series``.
-    terms : which of :data:`engine.solver.forces.FORCE_NAMES` to apply (default all present).
+    terms : which of :data:`engine.solver.forces.FORCE_NAMES` to apply (default all present);
+        with the model's added mass (``m_a``, the problem's ``added_mass_coriolis``) the
+        added-mass Coriolis and current-acceleration term ``added_mass_coriolis`` too.
     Channels: ``<name>.<term>.x|y|n`` per term, N and N m. The velocity is the TOTAL body
     velocity (WF included: the current drag then damps the WF motion too; the drift damping
     also sees the WF velocity, a second-order difference from the LF+RAO mode).
@@ -240,9 +242,32 @@ class LowFrequencyLoads(ElementBase):
         comps, _ = self.model.forces(
             y3, ramp, None if gust is None else state.sample(gust), at("slow"), at("ext")
         )
+        if self.model.m_a is not None:
+            comps["added_mass_coriolis"] = self._added_mass_coriolis(y3)
         if self.terms is None:
             return comps
-        return {k: f for k, f in comps.items() if k in self.terms}
+        return {k: f for k, f in comps.items() if k in self.terms or k == "added_mass_coriolis"}
+
+    def _added_mass_coriolis(self, y3: FloatArray) -> FloatArray:
+        """``-C_A(nu_r) nu_r + M_A nu_c'`` (3-DOF, LF added mass), the added-mass part of the
+        ForceModel's inertial term (engine.solver.forces; Fossen 2011 eq. 6.46): the Munk moment
+        in a current, which the LF+RAO mode applies too."""
+        psi, u, v, r = y3[2], y3[3], y3[4], y3[5]
+        c, s = np.cos(psi), np.sin(psi)
+        cx, cy = self.model.current_xy
+        ucb, vcb = cx * c + cy * s, cy * c - cx * s
+        a = np.asarray(self.model.m_a, float)
+        ur, vr = u - ucb, v - vcb
+        aa = a[0, 0] * ur + a[0, 1] * vr + a[0, 2] * r
+        ba = a[1, 0] * ur + a[1, 1] * vr + a[1, 2] * r
+        ncd_u, ncd_v = r * vcb, -r * ucb  # d/dt of the body-axes current
+        return np.stack(
+            [
+                ba * r + a[0, 0] * ncd_u + a[0, 1] * ncd_v,
+                -aa * r + a[1, 0] * ncd_u + a[1, 1] * ncd_v,
+                aa * vr - ba * ur + a[2, 0] * ncd_u + a[2, 1] * ncd_v,
+            ]
+        )
 
     def evaluate(self, state: VesselState, own: FloatArray) -> tuple[FloatArray, FloatArray]:
         comps = self._terms(state)
@@ -254,7 +279,9 @@ class LowFrequencyLoads(ElementBase):
     def channels(self) -> tuple[ChannelSpec, ...]:
         from engine.solver.forces import FORCE_NAMES
 
-        names = FORCE_NAMES if self.terms is None else tuple(self.terms)
+        names = (FORCE_NAMES if self.terms is None else tuple(self.terms)) + (
+            ("added_mass_coriolis",) if self.model.m_a is not None else ()
+        )
         out = []
         for t in names:
             for axis, unit in (("x", "N"), ("y", "N"), ("n", "N m")):

@@ -1,0 +1,46 @@
+"""Today's LF+RAO terms as force elements for the coupled model.
+
+:func:`elements_from_problem` turns the horizontal terms of a :class:`~engine.solver.problem.
+TimeDomainProblem` (its mooring, current, wind, drift, drift damping, line damping, linear
+damping and external force) into elements (:mod:`engine.solver.elements`): the lines as a
+:class:`~engine.solver.elements.QuasiStaticMooring` on the same loop tables, the rest as one
+:class:`~engine.solver.elements.LowFrequencyLoads` evaluated by the same
+:class:`~engine.solver.forces.ForceModel` as the LF+RAO mode (so the two modes share one
+implementation of every load). The problem's waves give the drift tables and the slow-drift
+series; its first-order wave-frequency part (RAOs) is NOT used: the coupled model integrates
+the first-order motion itself.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from engine.solver.elements import ForceElement, LowFrequencyLoads, QuasiStaticMooring
+from engine.solver.forces import FORCE_NAMES
+from engine.solver.problem import TimeDomainProblem
+from engine.solver.setup import build_force_model, reference_position, series
+from engine.solver.simulate import line_damping_for
+
+FloatArray = NDArray[np.float64]
+
+
+def elements_from_problem(problem: TimeDomainProblem) -> list[ForceElement]:
+    """[QuasiStaticMooring (when the problem has lines), LowFrequencyLoads (the other terms)]."""
+    q_ref = reference_position(problem)
+    b_line = line_damping_for(problem, q_ref)
+    model = build_force_model(
+        problem, None if b_line is None else np.ascontiguousarray(np.transpose(b_line, (1, 2, 0)))
+    )
+    out: list[ForceElement] = []
+    loop = model.mooring
+    if loop is not None:
+        out.append(QuasiStaticMooring(loop))
+        model.mooring = None  # carried by the element above
+
+    def make_series(t_half: FloatArray) -> dict[str, FloatArray | None]:
+        return series(problem, t_half, q_ref)
+
+    terms = tuple(t for t in FORCE_NAMES if t != "mooring")
+    out.append(LowFrequencyLoads(model, make_series, terms))
+    return out
