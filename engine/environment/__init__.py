@@ -8,6 +8,7 @@ explicit seeds (or passed in).
 
 from engine.environment.dispersion import STANDARD_GRAVITY, wavenumber
 from engine.environment.realisation import WaveComponents, wave_components, wave_elevation
+from engine.environment.regular import regular_wave
 from engine.environment.spectra import (
     bretschneider,
     jonswap,
@@ -44,6 +45,7 @@ __all__ = [
     "STANDARD_GRAVITY",
     "TorsethaugenComponent",
     "WaveComponents",
+    "regular_wave",
     "api_spectrum",
     "api_turbulence_intensity",
     "bretschneider",

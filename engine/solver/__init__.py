@@ -2,9 +2,15 @@
 
 ``simulate(problem, settings, progress=..., cancel=...) -> TimeDomainResult``; see
 :mod:`engine.solver.simulate` for the equations and :mod:`engine.solver.problem` for the inputs.
+The coupled 6-DOF model (Cummins' equation with radiation memory):
+``simulate_coupled(CoupledProblem, CoupledSettings) -> CoupledResult``
+(:mod:`engine.solver.coupled`), its connections as force elements
+(:mod:`engine.solver.elements`, :func:`engine.solver.lf_elements.elements_from_problem`).
 """
 
+from engine.solver.coupled import CoupledProblem, CoupledResult, CoupledSettings, simulate_coupled
 from engine.solver.decay import DecayRun, run_decay
+from engine.solver.elements import ChannelSpec, ElementBase, ForceElement, VesselState
 from engine.solver.integrate import SimulationCancelled, rk4
 from engine.solver.problem import (
     CurrentModel,
@@ -26,6 +32,14 @@ from engine.solver.simulate import line_damping_for, simulate
 
 __all__ = [
     "Channel",
+    "ChannelSpec",
+    "CoupledProblem",
+    "CoupledResult",
+    "CoupledSettings",
+    "ElementBase",
+    "ForceElement",
+    "VesselState",
+    "simulate_coupled",
     "CurrentModel",
     "DecayRun",
     "ExternalForce",
