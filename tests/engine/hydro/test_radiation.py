@@ -155,3 +155,19 @@ def test_bad_band_raises() -> None:
         fit_radiation_state_space(
             np.array([0.5, 1.0]), np.zeros((2, 6, 6)), np.ones((2, 6, 6)), np.full((6, 6), np.nan)
         )
+
+
+def test_ogilvie_matches_wamit_infinite_frequency_added_mass() -> None:
+    # WAMIT's own A(omega -> inf) (the FPSO run of ../shared/data/wamit): Ogilvie's relation
+    # over its band (0.04-6 rad/s) agrees within 2 % on the diagonal
+    from hydro_paths import WAMIT, require_data
+
+    from engine.io import read_wamit
+
+    require_data()
+    db = read_wamit(WAMIT / "fpso" / "fpso", rho=1025.0)
+    assert np.all(np.isfinite(db.added_mass_inf))
+    t_max = kernel_truncation_time(db.omega, db.radiation_damping)
+    og = ogilvie_added_mass_inf(db.omega, db.added_mass, db.radiation_damping, t_max)
+    d = np.diag(db.added_mass_inf)
+    np.testing.assert_allclose(np.diag(og.value), d, rtol=0.02)
