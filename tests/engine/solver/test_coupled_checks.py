@@ -241,3 +241,35 @@ def test_unstable_step_is_refused_with_one_that_works(fpso) -> None:  # type: ig
     assert good < 2.0
     r = simulate_coupled(problem, CoupledSettings(20.0, output_interval_s=2.0, dt_s=good))
     assert np.all(np.isfinite(r["vessel.z"]))
+
+
+def test_quadratic_damping_decays_as_the_averaged_energy_balance(fpso) -> None:  # type: ignore[no-untyped-def]
+    # x'' + (b/m)|x'|x' + w^2 x = 0, light damping: dA/dt = -(4 / (3 pi)) (b/m) w A^2, so
+    # 1/A grows linearly at that rate (Krylov-Bogoliubov averaging; Faltinsen 1990 ch. 7)
+    from engine.solver.elements import QuadraticDamping
+
+    b = np.zeros(6)
+    b[2] = 2e6  # N s2/m2 in heave
+    r = simulate_coupled(
+        CoupledProblem(
+            fpso,
+            initial_position=np.array([0, 0, 1.0, 0, 0, 0]),
+            elements=[QuadraticDamping(b)],
+            memory=False,
+        ),
+        CoupledSettings(duration_s=200.0, output_interval_s=0.05),
+    )
+    m = r.mass[2, 2]
+    w = math.sqrt(r.stiffness[2, 2] / m)
+    z = r["vessel.z"][0]
+    t = r.time_s
+    tc = _up_crossings(t, z)
+    peaks = np.array([np.max(z[(t >= tc[k]) & (t < tc[k + 1])]) for k in range(len(tc) - 1)])
+    t_pk = np.array(
+        [
+            t[(t >= tc[k]) & (t < tc[k + 1])][np.argmax(z[(t >= tc[k]) & (t < tc[k + 1])])]
+            for k in range(len(tc) - 1)
+        ]
+    )
+    slope = np.polyfit(t_pk, 1.0 / peaks, 1)[0]
+    assert slope == pytest.approx(4 / (3 * math.pi) * b[2] / m * w, rel=0.03)
