@@ -197,8 +197,9 @@ def demo(
                 if job is not None:
                     jid = job["id"]
                     links = [
+                        (f"{base}/jobs/{jid}", "the job's page: plots, plan, statistics"),
                         (f"{base}/docs", "the API (interactive OpenAPI page)"),
-                        (f"{base}/v1/jobs/{jid}", "the job"),
+                        (f"{base}/v1/jobs/{jid}", "the job (JSON)"),
                         (f"{base}/v1/jobs/{jid}/result", "result metadata and the summary"),
                         (f"{base}/v1/jobs/{jid}/statistics?format=csv", "statistics as CSV"),
                         (f"{base}/v1/jobs/{jid}/download", "everything as a zip"),
