@@ -30,6 +30,9 @@ CancelCheck = Callable[[], bool]
 RK4_IMAGINARY_LIMIT = 2.8284
 #: ... and on the negative real axis (pure damping).
 RK4_REAL_LIMIT = 2.7853
+#: The |lambda dt| the solvers allow: a margin under both limits above (every fixed step of the
+#: LF+RAO and coupled time domains is chosen against it).
+RK4_STEP_LIMIT = 2.5
 
 
 class SimulationCancelled(EngineError):

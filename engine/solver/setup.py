@@ -24,6 +24,7 @@ from engine.mooring.line import LineSpec
 from engine.mooring.system import MooringSystem, TableLine, mooring_loads, stiffness_matrix
 from engine.mooring.tables import build_line_table
 from engine.solver.forces import ForceModel, LoopMooring, drift_table_array, periodic_table
+from engine.solver.integrate import RK4_STEP_LIMIT
 from engine.solver.problem import FlowLoadModel, TimeDomainProblem, WaveModel
 from engine.solver.wave_frequency import span_margin
 
@@ -32,7 +33,7 @@ TABLE_LINE_CELLS = 4096
 #: Half-step of the central difference of the drift coefficients in heading (rad): small beside
 #: the curvature scale of a hull's drift in heading (tens of degrees), large beside rounding.
 SLOW_DRIFT_DBETA_RAD = math.radians(1.0)
-RK4_LIMIT = 2.5  # |lambda dt| allowed: a margin under RK4's imaginary-axis limit 2.83
+RK4_LIMIT = RK4_STEP_LIMIT  # |lambda dt| allowed (engine.solver.integrate)
 
 
 def leite_flow_model(

@@ -60,38 +60,6 @@ def statistics_table(rows: Sequence[Mapping[str, Any]]) -> str:
     return table(["channel", "unit", "mean", "std", "min", "max"], body)
 
 
-def _flatten(prefix: str, value: Any, out: list[tuple[str, Any]]) -> None:
-    if isinstance(value, Mapping):
-        for k, v in value.items():
-            _flatten(f"{prefix}.{k}" if prefix else str(k), v, out)
-    elif (
-        isinstance(value, (list, tuple))
-        and value
-        and all(isinstance(v, (int, float)) for v in value)
-        and len(value) <= 6
-    ):
-        out.append((prefix, ", ".join(fmt(v) for v in value)))
-    elif isinstance(value, (list, tuple)):
-        if all(isinstance(v, Mapping) for v in value):
-            for i, v in enumerate(value):
-                label = v.get("name", v.get("line", i)) if isinstance(v, Mapping) else i
-                _flatten(f"{prefix}.{label}", v, out)
-        else:
-            out.append((prefix, ", ".join(fmt(v) for v in value)))
-    else:
-        out.append((prefix, value))
-
-
-def summary_table(summary: Mapping[str, Any]) -> str:
-    """Every scalar of the (nested) summary as ``key  value`` lines."""
-    items: list[tuple[str, Any]] = []
-    _flatten("", summary, items)
-    if not items:
-        return "(no summary)"
-    width = max(len(k) for k, _ in items)
-    return "\n".join(f"{k.ljust(width)}  {fmt(v)}" for k, v in items)
-
-
 def _get(d: Any, *keys: str) -> Any:
     for k in keys:
         if not isinstance(d, Mapping) or k not in d:
