@@ -48,6 +48,9 @@ PRELOAD_MODULES = (
 """Imported before the memory limit applies: OpenBLAS, loaded with scipy, allocates its buffers
 at load time and spins forever when that allocation fails under ``RLIMIT_AS``."""
 PROGRESS_INTERVAL_S = 0.2
+ENGINE_TIME_KEY = "engine_time_s"
+"""Summary key of the wall time of ``run_case`` in the child, s (what a job's overhead is
+measured against: the job's wall time minus this)."""
 _PR_SET_PDEATHSIG = 1
 
 
@@ -171,7 +174,9 @@ def _run(spec: ChildSpec, conn: Any, should_cancel: CancelFlag) -> tuple[Any, ..
                 report(0.0, f"debug delay: {left:.1f} s left")
                 time.sleep(min(0.1, left))
         case = Case.model_validate(spec.case)
+        t0 = time.perf_counter()
         result = run_case(case, progress=report, should_cancel=should_cancel)
+        result.summary[ENGINE_TIME_KEY] = time.perf_counter() - t0
         return ("result", result)
     except AnalysisCancelled:
         return ("cancelled", "cancelled on request")
