@@ -89,7 +89,7 @@ def _service(database_url: str, workers: int, log_path: Path) -> Iterator[str]:
             cmd, stdout=log, stderr=subprocess.STDOUT, env=child_environment(), cwd="/"
         )
         try:
-            wait_ready(base, proc, timeout_s=120)
+            wait_ready(base, proc, timeout_s=600)
             _wait_workers_started(log_path, workers)
             yield base
         finally:
@@ -101,7 +101,7 @@ def _service(database_url: str, workers: int, log_path: Path) -> Iterator[str]:
                 proc.wait()
 
 
-def _wait_workers_started(log_path: Path, workers: int, timeout_s: float = 120) -> None:
+def _wait_workers_started(log_path: Path, workers: int, timeout_s: float = 600) -> None:
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         if log_path.read_text(errors="replace").count(" started (lease") >= workers:

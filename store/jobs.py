@@ -14,6 +14,7 @@ from sqlalchemy.orm import Session
 from moorlab.states import JOB_STATES
 from store.db import transactional
 from store.models import CaseRow, JobRow, utcnow
+from store.queue import notify_queued
 from store.records import CaseNotFound, IdempotencyConflict, JobRecord
 
 __all__ = [
@@ -79,6 +80,7 @@ def submit_job(
         created_at=utcnow(),
     )
     session.add(row)
+    notify_queued(session)
     try:
         session.commit()
     except IntegrityError:

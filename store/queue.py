@@ -8,16 +8,25 @@ claims are serialised by the write lock. Each claim increments ``attempts`` and 
 random ``lease_token``; every later write by the worker is fenced by
 ``id = :id AND lease_token = :token AND state = 'running'``, so a worker that lost its lease
 (it stalled and the job was claimed again) can no longer write anything.
+
+Waking idle workers: a submission (``store.jobs``, ``store.studies``) and a release call
+``notify_queued`` in their transaction: a ``NOTIFY`` on PostgreSQL, delivered at commit to the
+workers waiting in ``QueueWaiter`` (``LISTEN``). On SQLite the waiter checks the file's
+``PRAGMA data_version`` (it changes when another connection commits) every 50 ms instead.
 """
 
 from __future__ import annotations
 
 import secrets
+import sqlite3
+import threading
+import time
 from dataclasses import dataclass
 from datetime import datetime, timedelta
 from typing import Any
 
-from sqlalchemy import Connection, Engine, Table, and_, or_, select, update
+from sqlalchemy import Connection, Engine, Table, and_, or_, select, text, update
+from sqlalchemy.orm import Session
 
 from moorlab.results import AnalysisResult
 from moorlab.states import ErrorKind
@@ -30,7 +39,87 @@ LOST_MESSAGE = (
     "shorter or smaller one"
 )
 
+NOTIFY_CHANNEL = "moorlab_jobs"
+"""The PostgreSQL channel of ``notify_queued`` and ``QueueWaiter``."""
+SQLITE_CHECK_S = 0.05
+"""How often a waiting worker checks a SQLite file for commits, s."""
+
 _JOBS: Table = JobRow.__table__  # type: ignore[assignment]
+
+
+def notify_queued(db: Session | Connection) -> None:
+    """Wake the waiting workers when the caller's transaction commits (PostgreSQL ``NOTIFY``).
+
+    Nothing on SQLite, whose waiters see the commit itself.
+    """
+    bind = db.get_bind() if isinstance(db, Session) else db
+    if bind.dialect.name == "postgresql":
+        db.execute(text(f"NOTIFY {NOTIFY_CHANNEL}"))
+
+
+class QueueWaiter:
+    """Waits for a sign that a job may have been queued, for at most a timeout.
+
+    PostgreSQL: a connection of its own (out of the pool, autocommit) that ``LISTEN``s on
+    ``NOTIFY_CHANNEL``. SQLite: a connection of its own reading ``PRAGMA data_version`` every
+    ``SQLITE_CHECK_S``. Either way a wake-up may be spurious (any commit, an old notification):
+    the caller just tries to claim again.
+    """
+
+    def __init__(self, engine: Engine) -> None:
+        self._pg: Any = None
+        self._sqlite: sqlite3.Connection | None = None
+        self._version: int | None = None
+        backend = engine.dialect.name
+        if backend == "postgresql":
+            raw = engine.raw_connection()
+            self._pg = raw.driver_connection
+            raw.detach()  # a connection of its own: never returned to the pool
+            self._pg.rollback()  # end the pool's ping transaction, if any
+            self._pg.autocommit = True
+            self._pg.execute(f"LISTEN {NOTIFY_CHANNEL}")
+        elif backend == "sqlite" and engine.url.database not in (None, "", ":memory:"):
+            self._sqlite = sqlite3.connect(engine.url.database, check_same_thread=False)
+            self._version = self._data_version()
+
+    def _data_version(self) -> int:
+        assert self._sqlite is not None
+        return int(self._sqlite.execute("PRAGMA data_version").fetchone()[0])
+
+    def wait(self, timeout_s: float, stop: threading.Event) -> None:
+        """Return after a notification or a commit by another connection, ``timeout_s``, or
+        soon after ``stop`` is set (within 0.25 s)."""
+        deadline = time.monotonic() + timeout_s
+        while not stop.is_set() and (left := deadline - time.monotonic()) > 0:
+            if self._pg is not None:
+                if self._notified(min(left, 0.25)):
+                    return
+            elif self._sqlite is not None:
+                stop.wait(min(left, SQLITE_CHECK_S))
+                version = self._data_version()
+                if version != self._version:
+                    self._version = version
+                    return
+            else:
+                stop.wait(left)
+
+    def _notified(self, timeout_s: float) -> bool:
+        got = False
+        for _ in self._pg.notifies(timeout=timeout_s, stop_after=1):
+            got = True
+        if got:  # drain what else is pending: one claim answers them all
+            for _ in self._pg.notifies(timeout=0):
+                pass
+        return got
+
+    def close(self) -> None:
+        """Close the waiter's own connection."""
+        if self._pg is not None:
+            self._pg.close()
+            self._pg = None
+        if self._sqlite is not None:
+            self._sqlite.close()
+            self._sqlite = None
 
 
 @dataclass(frozen=True)
@@ -258,4 +347,6 @@ def release(*, engine: Engine, job_id: str, lease_token: str) -> bool:
             )
             .returning(_JOBS.c.id)
         ).first()
+        if row is not None:
+            notify_queued(conn)
     return row is not None

@@ -26,6 +26,7 @@ from store.cases import canonical_json, content_hash
 from store.db import transactional
 from store.jobs import cancel_jobs_where
 from store.models import CaseRow, JobRow, StudyRow, utcnow
+from store.queue import notify_queued
 from store.records import IdempotencyConflict, JobRecord, StoreError
 from store.result_reads import get_statistics
 
@@ -204,6 +205,7 @@ def submit_study(
                 variant=name,
             )
         )
+    notify_queued(session)
     try:
         session.commit()
     except IntegrityError:

@@ -1,21 +1,26 @@
 """The job child process: validate the case, run the analysis, send the result to the parent.
 
-The worker starts one child per job (multiprocessing 'spawn' context) so that it can hard-stop
-a CPU-bound computation (cancel, time limit), cap its memory (``RLIMIT_AS``) and survive a crash
-of the engine. Parent and child share one duplex pipe. The parent sends ``"cancel"`` to ask the
-child to stop cooperatively (it is terminated anyway after a short grace period). The child
-sends tuples:
+The worker starts one child per job so that it can hard-stop a CPU-bound computation (cancel,
+time limit), cap its memory (``RLIMIT_AS``) and survive a crash of the engine. The child is
+forked, warm, from the worker's forkserver (``workers.runner.job_context``: a server process
+that imported ``PRELOAD_MODULES`` once), so a job pays a fork instead of the imports; every job
+still gets a fresh process, so nothing one job changes is seen by the next. Parent and child
+share one duplex pipe. The parent sends ``"cancel"`` to ask the child to stop cooperatively (it
+is terminated anyway after a short grace period). The child sends tuples:
 
 - ``("progress", fraction, message)`` at most a few times a second,
-- ``("result", AnalysisResult)`` when done,
+- ``("result", AnalysisResult)`` when done (its summary carries ``engine_time_s``, the wall
+  time of ``run_case``),
 - ``("error", error_kind, message)`` for a failure (an ``ErrorKind`` of :mod:`moorlab.states`:
   ``input``, ``convergence``, ``memory`` or ``internal``),
 - ``("cancelled", message)`` when it stopped on request.
 
-It dies with its parent: ``PR_SET_PDEATHSIG`` (Linux) plus a thread polling ``os.getppid()``,
+It dies with its worker: ``PR_SET_PDEATHSIG`` (Linux) on its parent (the forkserver, which
+exits when the worker is gone), plus a thread polling its parent and the worker itself (a pidfd),
 so a SIGKILLed worker leaves no orphan computing (or writing) anything. It runs in its own
-process group, so only its worker decides when it stops. The memory limit is applied after the
-numerical libraries are loaded (see ``PRELOAD_MODULES``), so it bounds the computation.
+process group, so only its worker decides when it stops. The memory limit is applied in the
+child, after the numerical libraries are loaded (see ``PRELOAD_MODULES``), so it bounds the
+computation.
 
 The test-only delay (``Settings.debug_job_delay_s``, honoured only with ``test_hooks``): the
 child first sleeps that many seconds in 0.1 s steps, reporting progress and honouring
@@ -27,11 +32,13 @@ from __future__ import annotations
 
 import ctypes
 import os
+import select
 import signal
 import sys
 import threading
 import time
 import traceback
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -39,14 +46,26 @@ PRELOAD_MODULES = (
     "numpy",
     "scipy.linalg",
     "scipy.optimize",
+    "scipy.interpolate",
+    "scipy.signal",
+    "scipy.stats",
     "pydantic",
     "moorlab.case",
+    "moorlab.case.io",
     "moorlab.analysis",
     "moorlab.analysis.static",
     "moorlab.analysis.restoring",
+    "moorlab.analysis.decay",
+    "moorlab.analysis.hydro",
+    "moorlab.analysis.time_domain",
+    "moorlab.analysis.study",
+    "workers.child",
 )
-"""Imported before the memory limit applies: OpenBLAS, loaded with scipy, allocates its buffers
-at load time and spins forever when that allocation fails under ``RLIMIT_AS``."""
+"""Imported once by the forkserver (so every job child starts with them), and before the memory
+limit applies: OpenBLAS, loaded with scipy, allocates its buffers at load time and spins forever
+when that allocation fails under ``RLIMIT_AS``. scipy.stats and scipy.signal are lazy in the
+engine (``import engine`` stays fast) but preloaded here, so a time-domain job does not pay
+them."""
 PROGRESS_INTERVAL_S = 0.2
 ENGINE_TIME_KEY = "engine_time_s"
 """Summary key of the wall time of ``run_case`` in the child, s (what a job's overhead is
@@ -63,21 +82,47 @@ class ChildSpec:
     memory_limit_mb: int | None
     debug_delay_s: float
     parent_pid: int
+    """The worker's pid (the child's parent is the forkserver the worker started)."""
 
 
-def _die_with_parent(parent_pid: int) -> None:
+def _worker_gone_check(worker_pid: int) -> Callable[[], bool]:
+    """A function telling whether the worker has exited (a pidfd where the OS has them)."""
+    try:
+        fd = os.pidfd_open(worker_pid)
+    except ProcessLookupError:
+        return lambda: True
+    except (AttributeError, OSError):  # pragma: no cover - no pidfd: an existence check
+        return lambda: not _pid_exists(worker_pid)
+    poller = select.poll()
+    poller.register(fd, select.POLLIN)  # readable once the process has exited
+    return lambda: bool(poller.poll(0))
+
+
+def _pid_exists(pid: int) -> bool:  # pragma: no cover - used only without pidfd
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _die_with_parent(worker_pid: int) -> None:
+    parent = os.getppid()  # the forkserver (or the worker itself, in a spawned child)
     try:
         libc = ctypes.CDLL(None, use_errno=True)
         libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
     except (OSError, AttributeError):  # pragma: no cover - not Linux
         pass
-    if os.getppid() != parent_pid:  # the parent died before prctl took effect
+    worker_gone = _worker_gone_check(worker_pid)
+    if parent == 1 or worker_gone():  # the worker died before prctl took effect
         os._exit(1)
 
     def watch() -> None:
         while True:
             time.sleep(0.5)
-            if os.getppid() != parent_pid:
+            if os.getppid() != parent or worker_gone():
                 os._exit(1)
 
     threading.Thread(target=watch, name="parent-watch", daemon=True).start()
@@ -136,12 +181,12 @@ class _Reporter:
 
 
 def child_main(spec: ChildSpec, conn: Any) -> None:
-    """Entry point of the job child process (a top-level function, so 'spawn' can find it)."""
+    """Entry point of the job child process (a top-level function, so the child can find it)."""
     # Its own process group: signals meant for the worker's group (Ctrl-C, a service manager's
     # SIGTERM) reach only the worker, which then stops this child itself.
     os.setpgid(0, 0)
     _die_with_parent(spec.parent_pid)
-    _preload()
+    _preload()  # already done by the forkserver: a no-op then
     _limit_memory(spec.memory_limit_mb)
     try:
         conn.send(_run(spec, conn, CancelFlag(conn)))

@@ -1,11 +1,19 @@
 """The worker process: claim a job, run it in a child process, store the outcome; repeat.
 
 The worker (this process) never runs engine code itself. Each job runs in a fresh child
-(``workers.child``, multiprocessing 'spawn' context) while the worker's main loop supervises it:
+(``workers.child``) forked from the worker's forkserver (``job_context``: multiprocessing's
+'forkserver' context, its server started once per worker with numpy, scipy, pydantic, the case
+model and the analyses imported), so a job starts in milliseconds instead of paying the imports,
+while the worker's main loop supervises it:
 it heartbeats every second or so (renewing the lease, writing progress, reading
 ``cancel_requested``), enforces the job's time limit, and stores the child's result through the
 fenced ``queue.complete``. A cancelled or timed-out job gets a short grace period to stop by
 itself, then its child is terminated (SIGTERM, then SIGKILL).
+
+Claiming: after a job, the worker claims the next at once; with nothing to claim it waits on
+``queue.QueueWaiter`` (a NOTIFY on PostgreSQL, a 50 ms check of the SQLite file's
+``data_version``) for at most ``poll_interval`` before it tries again (leases that expire send
+no notification).
 
 Shutdown: SIGTERM or SIGINT (or ``stop_event``) stops the worker after terminating the current
 job's child and putting that job back in the queue without counting the attempt
@@ -31,7 +39,7 @@ from moorlab.settings import Settings, get_settings
 from moorlab.states import ERROR_KINDS, ErrorKind
 from store import queue
 from store.db import create_db_engine, migrate
-from workers.child import ChildSpec, child_main
+from workers.child import PRELOAD_MODULES, ChildSpec, child_main
 
 log = logging.getLogger("workers.runner")
 
@@ -40,6 +48,30 @@ CANCEL_GRACE_S = 1.0
 MAX_HEARTBEAT_INTERVAL_S = 1.0
 SINGLE_THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 """Hosts run one worker per core, so job children keep BLAS single-threaded unless told."""
+
+
+FORKSERVER_PRELOAD = ("workers.forkserver_setup", *PRELOAD_MODULES)
+"""What the forkserver imports before it forks any job child (its own process group first)."""
+
+
+def job_context() -> Any:
+    """The multiprocessing context job children are started from: a warm 'forkserver'.
+
+    The server is started on first use (``start_forkserver`` starts it ahead) with
+    ``FORKSERVER_PRELOAD`` imported, and inherits the environment at that time (set
+    ``SINGLE_THREAD_ENV`` first). Each ``Process`` of this context is a fresh fork of it.
+    """
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(list(FORKSERVER_PRELOAD))
+    return ctx
+
+
+def start_forkserver() -> None:
+    """Start the job forkserver now, so that the first job does not wait for its imports."""
+    from multiprocessing import forkserver
+
+    job_context()
+    forkserver.ensure_running()
 
 
 def default_worker_id() -> str:
@@ -65,12 +97,15 @@ def run_worker(
     settings = settings or get_settings()
     worker_id = worker_id or default_worker_id()
     stop = stop_event or threading.Event()
-    for name in SINGLE_THREAD_ENV:  # inherited by the spawned job children
+    for name in SINGLE_THREAD_ENV:  # inherited by the forkserver and so by the job children
         os.environ.setdefault(name, "1")
     restore_signals = _install_signal_handlers(stop)
     engine = create_db_engine(database_url)
+    waiter: queue.QueueWaiter | None = None
     try:
         migrate(engine)
+        start_forkserver()
+        waiter = queue.QueueWaiter(engine)
         log.info("worker %s started (lease %.1f s)", worker_id, settings.lease_seconds)
         while not stop.is_set():
             try:
@@ -85,9 +120,11 @@ def run_worker(
             if once:
                 break
             if job is None:
-                stop.wait(poll_interval)
+                waiter.wait(poll_interval, stop)
         log.info("worker %s stopped", worker_id)
     finally:
+        if waiter is not None:
+            waiter.close()
         restore_signals()
         engine.dispose()
 
@@ -117,7 +154,7 @@ def run_job(
     Outcomes: ``succeeded``, ``failed``, ``cancelled``, ``timeout``, ``released`` (worker
     shutdown) or ``lost`` (the lease was lost; nothing was written).
     """
-    ctx = multiprocessing.get_context("spawn")
+    ctx = job_context()
     conn, child_conn = ctx.Pipe(duplex=True)
     spec = ChildSpec(
         job_id=job.id,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+import time
 from datetime import timedelta
 
 import pytest
@@ -266,3 +267,40 @@ def test_fail_records_kind_and_message(db_engine, db_session, case_id) -> None:
         "failed": 1,
         "cancelled": 0,
     }
+
+
+def _wakes(waiter: queue.QueueWaiter) -> bool:
+    """Whether the waiter returns long before a 60 s timeout (it returns at once when woken)."""
+    t0 = time.monotonic()
+    waiter.wait(60.0, threading.Event())
+    return time.monotonic() - t0 < 30.0
+
+
+def test_a_submission_and_a_release_wake_a_waiting_worker(db_engine, db_session, case_id) -> None:
+    waiter = queue.QueueWaiter(db_engine)
+    try:
+        first = _submit(db_session, case_id)  # NOTIFY at commit (PostgreSQL), a commit (SQLite)
+        assert _wakes(waiter)
+        claimed = queue.claim_next(engine=db_engine, worker_id="w", lease_seconds=LEASE_S)
+        assert claimed is not None and claimed.id == first
+        waiter.close()
+        waiter = queue.QueueWaiter(db_engine)
+        assert queue.release(engine=db_engine, job_id=first, lease_token=claimed.lease_token)
+        assert _wakes(waiter)
+    finally:
+        waiter.close()
+
+
+def test_a_waiting_worker_returns_at_its_timeout_or_when_stopped(db_engine) -> None:
+    waiter = queue.QueueWaiter(db_engine)
+    stop = threading.Event()
+    try:
+        t0 = time.monotonic()
+        waiter.wait(0.2, stop)  # nothing happens: back after the timeout
+        assert time.monotonic() - t0 >= 0.2
+        stop.set()
+        t0 = time.monotonic()
+        waiter.wait(60.0, stop)
+        assert time.monotonic() - t0 < 30.0
+    finally:
+        waiter.close()

@@ -43,24 +43,35 @@ def _alive(pid: int) -> bool:
     return _proc_state(pid) not in (None, "Z", "X")
 
 
-def _children(pid: int) -> list[int]:
-    """Live job child processes of worker ``pid`` (multiprocessing 'spawn' children)."""
-    kids = []
+def _stat_fields(d: Path) -> list[str] | None:
+    try:
+        return (d / "stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return None
+
+
+def _descendants(pid: int) -> list[int]:
+    """Live descendants of ``pid`` (children, grandchildren, ...)."""
+    parent_of: dict[int, int] = {}
     for d in Path("/proc").iterdir():
-        if d.name.isdigit():
-            try:
-                stat = (d / "stat").read_text()
-            except OSError:
-                continue
-            fields = stat.rsplit(")", 1)[1].split()
-            if int(fields[1]) != pid or fields[0] in ("Z", "X"):
-                continue
-            try:
-                cmdline = (d / "cmdline").read_bytes()
-            except OSError:
-                continue
-            if b"spawn_main" in cmdline:
-                kids.append(int(d.name))
+        if d.name.isdigit() and (fields := _stat_fields(d)) and fields[0] not in ("Z", "X"):
+            parent_of[int(d.name)] = int(fields[1])
+    found: list[int] = []
+    frontier = {pid}
+    while frontier:
+        frontier = {p for p, pp in parent_of.items() if pp in frontier}
+        found += sorted(frontier)
+    return found
+
+
+def _children(pid: int) -> list[int]:
+    """Live job child processes of worker ``pid``: forked by its forkserver, each the leader of
+    its own process group (the forkserver is a group leader too, but the worker's child)."""
+    kids = []
+    for k in _descendants(pid):
+        fields = _stat_fields(Path(f"/proc/{k}"))
+        if fields is not None and int(fields[1]) != pid and int(fields[2]) == k:
+            kids.append(k)
     return kids
 
 
@@ -100,7 +111,7 @@ class Workers:
 
     def cleanup(self) -> None:
         for p in self.procs:
-            kids = _children(p.pid)
+            kids = _descendants(p.pid)
             if p.poll() is None:
                 p.kill()
                 p.wait(10)
