@@ -117,24 +117,27 @@ def _submit(client: httpx.Client, case: dict[str, Any]) -> str:
     return str(r.json()["id"])
 
 
+def _unfinished(client: httpx.Client) -> int:
+    return sum(
+        int(client.get("/v1/jobs", params={"state": st, "limit": 1}).json()["total"])
+        for st in ("queued", "running")
+    )
+
+
 def _wait_done(client: httpx.Client, ids: list[str], timeout_s: float) -> list[dict[str, Any]]:
+    """Wait until no job is queued or running (two cheap counts a second: on SQLite every read
+    takes the write lock, so polling each job would slow the workers), then read the jobs."""
     deadline = time.monotonic() + timeout_s
-    pending = set(ids)
-    done: dict[str, dict[str, Any]] = {}
-    while pending and time.monotonic() < deadline:
-        for jid in list(pending)[:50]:
-            job = client.get(f"/v1/jobs/{jid}").json()
-            if job["state"] not in ("queued", "running"):
-                done[jid] = job
-                pending.discard(jid)
-        if pending:
-            time.sleep(0.5)
+    while _unfinished(client) and time.monotonic() < deadline:
+        time.sleep(0.5)
+    done = [client.get(f"/v1/jobs/{jid}").json() for jid in ids]
+    pending = [j for j in done if j["state"] in ("queued", "running")]
     if pending:
         raise RuntimeError(f"{len(pending)} jobs did not finish in {timeout_s:g} s")
-    bad = [j for j in done.values() if j["state"] != "succeeded"]
+    bad = [j for j in done if j["state"] != "succeeded"]
     if bad:
         raise RuntimeError(f"{len(bad)} jobs did not succeed, e.g. {bad[0]}")
-    return [done[j] for j in ids]
+    return done
 
 
 def _engine_time(client: httpx.Client, job_id: str) -> float:

@@ -28,6 +28,7 @@ import multiprocessing
 import os
 import signal
 import socket
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -58,12 +59,22 @@ def job_context() -> Any:
     """The multiprocessing context job children are started from: a warm 'forkserver'.
 
     The server is started on first use (``start_forkserver`` starts it ahead) with
-    ``FORKSERVER_PRELOAD`` imported, and inherits the environment at that time (set
-    ``SINGLE_THREAD_ENV`` first). Each ``Process`` of this context is a fresh fork of it.
+    ``FORKSERVER_PRELOAD`` imported, and the worker's main module's imports too (a child runs
+    the main module again, as ``spawn`` does: ``python -m moorlab.cli worker`` imports the
+    settings), and inherits the environment at that time (set ``SINGLE_THREAD_ENV`` first).
+    Each ``Process`` of this context is a fresh fork of it.
     """
     ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(list(FORKSERVER_PRELOAD))
+    ctx.set_forkserver_preload([*FORKSERVER_PRELOAD, *_main_module()])
     return ctx
+
+
+def _main_module() -> tuple[str, ...]:
+    spec = getattr(sys.modules.get("__main__"), "__spec__", None)
+    name = getattr(spec, "name", None)
+    if not name or name.endswith("__main__"):  # a script, or ``-m pkg``: not re-run by name
+        return ()
+    return (name,)
 
 
 def start_forkserver() -> None:
@@ -167,17 +178,28 @@ def run_job(
         target=child_main, args=(spec, child_conn), name=f"job-{job.id}", daemon=True
     )
     log.info("job %s: attempt %d/%d started", job.id, job.attempts, job.max_attempts)
+    t0 = time.monotonic()
     proc.start()
     child_conn.close()  # so the parent sees EOF when the child dies
+    supervisor = _Supervisor(engine, job, settings, stop_event, proc, conn)
     try:
-        outcome = _Supervisor(engine, job, settings, stop_event, proc, conn).run()
+        outcome = supervisor.run()
     except Exception as exc:  # a bug here must cost one job, not the worker
         log.exception("job %s: the worker failed while supervising it", job.id)
         outcome = _fail_quietly(engine, job, exc)
     finally:
         _stop_child(proc)
         conn.close()
-    log.info("job %s: %s", job.id, outcome)
+    if supervisor.stored_in_s is not None:
+        log.info(
+            "job %s: %s (%.3f s; its result stored in %.3f s)",
+            job.id,
+            outcome,
+            time.monotonic() - t0,
+            supervisor.stored_in_s,
+        )
+    else:
+        log.info("job %s: %s (%.3f s)", job.id, outcome, time.monotonic() - t0)
     return outcome
 
 
@@ -236,6 +258,7 @@ class _Supervisor:
         self.time_limit_s = job.time_limit_s or settings.job_time_limit_seconds
         self.progress: tuple[float, str] | None = None
         self.stop_reason: str | None = None  # "cancelled" or "timeout" once the child is told
+        self.stored_in_s: float | None = None  # how long queue.complete took
 
     def run(self) -> str:
         t0 = time.monotonic()
@@ -315,6 +338,7 @@ class _Supervisor:
     def _complete(self, result: Any) -> str:
         if self.stop_reason is not None:  # too late: the user cancelled or time ran out
             return self._finish_stopped()
+        t0 = time.monotonic()
         try:
             ok = queue.complete(
                 engine=self.engine,
@@ -322,6 +346,7 @@ class _Supervisor:
                 lease_token=self.job.lease_token,
                 result=result,
             )
+            self.stored_in_s = time.monotonic() - t0
         except Exception as exc:
             log.exception("job %s: storing the result failed", self.job.id)
             return self._fail(
