@@ -159,9 +159,11 @@ def test_killed_worker_job_is_reclaimed_and_completes_once(env) -> None:  # type
     workers, session, job_id = env
     first = workers.start(delay_s=3)
     kids = _running_in_child(session, job_id, first)
+    helpers = _descendants(first.pid)  # the job child, the forkserver, the resource tracker
     first.send_signal(signal.SIGKILL)
     first.wait(10)
     _wait_for("the orphaned job child to die", lambda: not any(map(_alive, kids)), 5)
+    _wait_for("the worker's other processes to exit", lambda: not any(map(_alive, helpers)), 5)
     job = _job(session, job_id)
     assert (job.state, job.attempts) == ("running", 1)
 
