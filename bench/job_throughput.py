@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import socket
 import subprocess
 import sys
 import tempfile
@@ -72,24 +73,35 @@ def _sqlite_database() -> Iterator[str]:
         yield f"sqlite:///{Path(tmp) / 'bench.db'}"
 
 
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _wait_ready(base: str, proc: subprocess.Popen[bytes], timeout_s: float) -> None:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            raise RuntimeError(f"moorlab serve exited with code {proc.returncode}")
+        with contextlib.suppress(httpx.HTTPError):
+            if httpx.get(f"{base}/readyz", timeout=2.0).status_code == 200:
+                return
+        time.sleep(0.2)
+    raise RuntimeError("moorlab serve did not become ready")
+
+
 @contextlib.contextmanager
 def _service(database_url: str, workers: int, log_path: Path) -> Iterator[str]:
-    from moorlab.cli_serve import child_environment, free_port, python_command, wait_ready
-
-    port = free_port()
+    port = _free_port()
     base = f"http://127.0.0.1:{port}"
-    cmd = python_command("moorlab.cli", "serve", "--host", "127.0.0.1", "--port", str(port)) + [
-        "--workers",
-        str(workers),
-        "--database",
-        database_url,
-    ]
+    cmd = [sys.executable, "-P", "-m", "moorlab.cli", "serve", "--host", "127.0.0.1"]
+    cmd += ["--port", str(port), "--workers", str(workers), "--database", database_url]
+    env = {**os.environ, "PYTHONSAFEPATH": "1"}
     with open(log_path, "wb") as log:
-        proc = subprocess.Popen(
-            cmd, stdout=log, stderr=subprocess.STDOUT, env=child_environment(), cwd="/"
-        )
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd="/")
         try:
-            wait_ready(base, proc, timeout_s=600)
+            _wait_ready(base, proc, timeout_s=600)
             _wait_workers_started(log_path, workers)
             yield base
         finally:

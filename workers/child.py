@@ -180,6 +180,10 @@ class _Reporter:
             self.conn.send(("progress", float(fraction), str(message)))
 
 
+def warm_up() -> None:
+    """The first child of a forkserver: returns at once (its start waits for the preload)."""
+
+
 def child_main(spec: ChildSpec, conn: Any) -> None:
     """Entry point of the job child process (a top-level function, so the child can find it)."""
     # Its own process group: signals meant for the worker's group (Ctrl-C, a service manager's

@@ -40,7 +40,7 @@ from moorlab.settings import Settings, get_settings
 from moorlab.states import ERROR_KINDS, ErrorKind
 from store import queue
 from store.db import create_db_engine, migrate
-from workers.child import PRELOAD_MODULES, ChildSpec, child_main
+from workers.child import PRELOAD_MODULES, ChildSpec, child_main, warm_up
 
 log = logging.getLogger("workers.runner")
 
@@ -78,11 +78,12 @@ def _main_module() -> tuple[str, ...]:
 
 
 def start_forkserver() -> None:
-    """Start the job forkserver now, so that the first job does not wait for its imports."""
-    from multiprocessing import forkserver
-
-    job_context()
-    forkserver.ensure_running()
+    """Start the job forkserver and wait until it has imported its preload (it forks one child
+    that returns at once), so that the first job does not wait for the imports."""
+    ctx = job_context()
+    proc = ctx.Process(target=warm_up, name="forkserver-warm-up", daemon=True)
+    proc.start()
+    proc.join()
 
 
 def default_worker_id() -> str:
