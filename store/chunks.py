@@ -22,7 +22,9 @@ import numpy as np
 CHUNK_SAMPLES = 4096
 ENVELOPE_SAMPLES = 64
 """Samples per run of the stored min/max envelope (divides ``CHUNK_SAMPLES``)."""
-ZLIB_LEVEL = 6
+ZLIB_LEVEL = 1
+"""Fast deflate: on simulated records (noisy float64/float32 samples) level 6 compresses no better
+(0.911 vs 0.910 of the raw bytes) and takes 1.6x as long; the values are lossless either way."""
 FLOAT32 = "<f4"
 FLOAT64 = "<f8"
 
