@@ -17,6 +17,7 @@ from starlette.types import ASGIApp, Receive, Scope, Send
 from app import metrics, pages
 from app.api.models import JobCreate
 from app.api.routes import cases, health, jobs, results, schema, studies
+from app.guards import RefuseNul
 from app.problems import PROBLEM_MEDIA_TYPE, TITLES, TYPE_BASE, install_problem_handlers
 from moorlab.case import Case
 from moorlab.settings import Settings
@@ -151,6 +152,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.include_router(module.router)
     pages.install(app)  # the browser pages, the progress stream, plot images, /docs and /static
     app.add_middleware(LimitBodySize, max_bytes=settings.max_body_bytes)
+    app.add_middleware(RefuseNul)
     app.add_middleware(metrics.CountRequests, counter=app.state.request_counter)
     app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]
     return app

@@ -25,8 +25,18 @@ class RequestCounter:
             return dict(self._counts)
 
 
+#: The methods counted by name; any other method a client sends is counted as ``OTHER``, so a
+#: client cannot make one series per made-up method.
+KNOWN_METHODS = frozenset({"GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"})
+
+
+def method_label(method: str) -> str:
+    return method if method in KNOWN_METHODS else "OTHER"
+
+
 class CountRequests:
-    """ASGI middleware counting every HTTP request by its route template (not the raw path)."""
+    """ASGI middleware counting every HTTP request by its route template (not the raw path) and
+    a known method (:data:`KNOWN_METHODS`, else ``OTHER``): the labels are bounded."""
 
     def __init__(self, app: ASGIApp, counter: RequestCounter) -> None:
         self.app = app
@@ -49,7 +59,7 @@ class CountRequests:
         finally:
             route = scope.get("route")
             template = getattr(route, "path", None) or "(unmatched)"
-            self.counter.add(scope.get("method", "GET"), template, status)
+            self.counter.add(method_label(scope.get("method", "GET")), template, status)
 
 
 def _label(value: str) -> str:

@@ -15,6 +15,7 @@ from fastapi.responses import JSONResponse
 from pydantic import BaseModel, Field, ValidationError
 from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 from app.api.case_errors import case_errors
 
@@ -140,6 +141,24 @@ def _request_errors(exc: RequestValidationError) -> list[dict[str, str]]:
     return out
 
 
+#: The methods a 405's ``Allow`` may list.
+ROUTE_METHODS = ("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE")
+
+
+def allowed_methods(request: Request) -> list[str]:
+    """Every method some route of the request's path accepts, sorted.
+
+    Starlette's 405 names the methods of the first route whose path matched only; routes of one
+    path are often split by method (GET and POST of /v1/jobs), so every route is asked for
+    every method."""
+    methods: set[str] = set()
+    for method in ROUTE_METHODS:
+        scope = {**request.scope, "method": method}
+        if any(route.matches(scope)[0] == Match.FULL for route in request.app.router.routes):
+            methods.add(method)
+    return sorted(methods)
+
+
 def install_problem_handlers(app: FastAPI) -> None:
     """Register the handlers that answer every error as a problem detail."""
 
@@ -169,13 +188,19 @@ def install_problem_handlers(app: FastAPI) -> None:
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
         status = exc.status_code
+        headers = dict(exc.headers or {})
         if status == 404:
             detail = f"no such resource: {request.url.path}; see /docs for the endpoints"
         elif status == 405:
-            detail = f"method {request.method} is not allowed on {request.url.path}"
+            allowed = allowed_methods(request)
+            headers["Allow"] = ", ".join(allowed)
+            detail = (
+                f"method {request.method} is not allowed on {request.url.path}; "
+                f"allowed: {', '.join(allowed)}"
+            )
         else:
             detail = str(exc.detail)
-        return problem_response(request, status, detail, headers=dict(exc.headers or {}))
+        return problem_response(request, status, detail, headers=headers)
 
     @app.exception_handler(OperationalError)
     async def _database(request: Request, exc: OperationalError) -> JSONResponse:
@@ -191,6 +216,11 @@ def install_problem_handlers(app: FastAPI) -> None:
     @app.exception_handler(Exception)
     async def _crash(request: Request, exc: Exception) -> JSONResponse:
         log.exception("unhandled error in %s %s", request.method, request.url.path)
+        # The server closes the connection after an unhandled error: say so.
         return problem_response(
-            request, 500, "an unexpected error occurred; it has been logged", kind="internal"
+            request,
+            500,
+            "an unexpected error occurred; it has been logged",
+            kind="internal",
+            headers={"Connection": "close"},
         )

@@ -26,6 +26,19 @@ class Settings(BaseSettings):
     job_time_limit_seconds: float = Field(4 * 3600.0, gt=0, description="Per-job time limit, s")
     job_memory_limit_mb: int = Field(8192, ge=256, description="Per-job address-space limit, MB")
     max_body_bytes: int = Field(2_000_000, ge=10_000, description="Largest request body, bytes")
+    max_yaml_body_bytes: int = Field(
+        256_000,
+        ge=10_000,
+        description="Largest YAML request body or uploaded YAML file, bytes (YAML costs far more "
+        "to parse than JSON)",
+    )
+    parse_time_limit_s: float = Field(
+        10.0,
+        gt=0,
+        le=600,
+        description="Longest a request body may take to parse and validate (in a worker thread, "
+        "off the event loop), s; past it the request is answered 413",
+    )
     default_owner: str = Field("public", description="Owner of cases and jobs until API tokens")
     hydro_cache_dir: Path | None = Field(
         None,

@@ -8,12 +8,25 @@ that a case may come as YAML and every failure is a precise problem detail.
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Callable
+from functools import partial
+from typing import Any, TypeVar
 
+import anyio
+import anyio.to_thread
 from fastapi import Request
 
 from app.problems import ProblemError
-from moorlab.case.io import JSON_MEDIA_TYPES, YAML_MEDIA_TYPES, CaseFileError, parse_document
+from moorlab.case.io import (
+    JSON_MEDIA_TYPES,
+    YAML_MEDIA_TYPES,
+    CaseFileError,
+    DocumentFormat,
+    parse_document,
+)
+from moorlab.settings import Settings
+
+T = TypeVar("T")
 
 JSON_TYPES = JSON_MEDIA_TYPES
 YAML_TYPES = YAML_MEDIA_TYPES
@@ -24,27 +37,80 @@ def media_type(request: Request) -> str:
     return request.headers.get("content-type", "").split(";")[0].strip().lower()
 
 
-async def read_limited(request: Request, max_bytes: int) -> bytes:
-    """The whole body, or a 413 problem as soon as it grows past ``max_bytes``."""
+async def read_limited(
+    request: Request, max_bytes: int, *, setting: str = "MOORLAB_MAX_BODY_BYTES"
+) -> bytes:
+    """The whole body, or a 413 problem as soon as it grows past ``max_bytes`` (declared or
+    chunked: nothing past the limit is read). ``setting`` names the limit in the problem."""
     declared = request.headers.get("content-length")
     if declared is not None and declared.isdigit() and int(declared) > max_bytes:
-        raise _too_large(max_bytes)
+        raise too_large(max_bytes, setting)
     chunks: list[bytes] = []
     size = 0
     async for chunk in request.stream():
         size += len(chunk)
         if size > max_bytes:
-            raise _too_large(max_bytes)
+            raise too_large(max_bytes, setting)
         chunks.append(chunk)
     return b"".join(chunks)
 
 
-def _too_large(max_bytes: int) -> ProblemError:
-    return ProblemError(413, f"the request body is larger than the limit of {max_bytes} bytes")
+def too_large(max_bytes: int, setting: str = "MOORLAB_MAX_BODY_BYTES") -> ProblemError:
+    return ProblemError(
+        413,
+        f"the request body is larger than the limit of {max_bytes} bytes ({setting})",
+        headers={"Connection": "close"},
+    )
 
 
-async def read_document(request: Request, *, max_bytes: int, allow_yaml: bool) -> dict[str, Any]:
-    """Parse a JSON (or, when allowed, YAML) object from the body."""
+def document_problem(exc: CaseFileError) -> ProblemError:
+    """The problem of a document that cannot be read: 422 for one that is read but is not an
+    object or holds text no database stores (NUL, lone surrogates), 400 otherwise."""
+    if exc.kind == "not-a-mapping":
+        return ProblemError(
+            422,
+            "the request body must be an object",
+            kind="validation-error",
+            errors=[{"field": "body", "reason": "expected an object"}],
+        )
+    if exc.kind == "invalid-text":
+        return ProblemError(422, str(exc), kind="invalid-text")
+    return ProblemError(400, str(exc), kind="malformed-body")
+
+
+async def off_loop(settings: Settings, fn: Callable[..., T], *args: Any) -> T:
+    """``fn(*args)`` in a worker thread, so that parsing and validating a large body never
+    stalls the event loop, within ``settings.parse_time_limit_s`` (past it: a 413 problem; the
+    thread is abandoned and finishes on its own, its size bounded by the body limits)."""
+    try:
+        with anyio.fail_after(settings.parse_time_limit_s):
+            return await anyio.to_thread.run_sync(partial(fn, *args), abandon_on_cancel=True)
+    except TimeoutError as exc:
+        raise ProblemError(
+            413,
+            f"the request body took longer than {settings.parse_time_limit_s:g} s to read; "
+            "send a smaller document",
+            kind="request-body-too-costly",
+        ) from exc
+
+
+def _parse(raw: bytes, fmt: DocumentFormat) -> dict[str, Any]:
+    try:
+        return parse_document(raw, fmt=fmt, subject="the request body")
+    except CaseFileError as exc:
+        raise document_problem(exc) from exc
+
+
+async def read_document(
+    request: Request,
+    settings: Settings,
+    *,
+    allow_yaml: bool,
+    validate: Callable[[dict[str, Any]], T],
+) -> T:
+    """Read a JSON (or, when allowed, YAML) object from the body and ``validate`` it, both in a
+    worker thread (see :func:`off_loop`). A YAML body has its own, smaller size limit
+    (``MOORLAB_MAX_YAML_BODY_BYTES``)."""
     mtype = media_type(request) or "application/json"
     is_json = mtype in JSON_TYPES or mtype.endswith("+json")
     is_yaml = allow_yaml and mtype in YAML_TYPES
@@ -57,15 +123,14 @@ async def read_document(request: Request, *, max_bytes: int, allow_yaml: bool) -
                 "Accept-Post": ", ".join(sorted(JSON_TYPES | (YAML_TYPES if allow_yaml else set())))
             },
         )
-    raw = await read_limited(request, max_bytes)
-    try:
-        return parse_document(raw, fmt="json" if is_json else "yaml", subject="the request body")
-    except CaseFileError as exc:
-        if exc.kind == "not-a-mapping":
-            raise ProblemError(
-                422,
-                "the request body must be an object",
-                kind="validation-error",
-                errors=[{"field": "body", "reason": "expected an object"}],
-            ) from exc
-        raise ProblemError(400, str(exc), kind="malformed-body") from exc
+    if is_json:
+        raw = await read_limited(request, settings.max_body_bytes)
+    else:
+        raw = await read_limited(
+            request, settings.max_yaml_body_bytes, setting="MOORLAB_MAX_YAML_BODY_BYTES"
+        )
+
+    def parse_and_validate() -> T:
+        return validate(_parse(raw, "json" if is_json else "yaml"))
+
+    return await off_loop(settings, parse_and_validate)

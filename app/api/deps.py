@@ -10,6 +10,13 @@ from sqlalchemy.orm import Session
 
 from moorlab.settings import Settings
 
+#: Upper bounds of the numeric query parameters: within every database's integer range and
+#: far beyond any real page, seed index or abscissa, so no value reaches the database or numpy
+#: as an overflow.
+MAX_OFFSET = 1_000_000_000
+MAX_SEED_INDEX = 1_000_000
+MAX_ABSCISSA = 1e12
+
 
 def get_settings(request: Request) -> Settings:
     return request.app.state.settings  # type: ignore[no-any-return]

@@ -25,19 +25,44 @@ class CasePublic(BaseModel):
     links: dict[str, str] = Field(description="self, and jobs of this case")
 
 
+def one_of_case_schema(schema: dict[str, Any]) -> None:
+    """The JSON Schema of a body holding exactly one of ``case`` and ``case_id`` (not null):
+    ``oneOf`` the two, so that a client generated from the spec knows what the server takes."""
+    props = schema.get("properties", {})
+    for name in ("case", "case_id"):
+        prop = props.get(name, {})
+        options = [o for o in prop.pop("anyOf", []) if o.get("type") != "null"]
+        if options:
+            prop.update(options[0])
+        prop.pop("default", None)
+    schema["oneOf"] = [{"required": ["case"]}, {"required": ["case_id"]}]
+
+
+def exactly_one_case(data: Any) -> Any:
+    """Before validation: exactly one of ``case`` and ``case_id`` is given, and not null."""
+    if isinstance(data, dict):
+        given = [k for k in ("case", "case_id") if k in data]
+        if len(given) != 1:
+            raise ValueError("give exactly one of case (the case inline) or case_id")
+        if data[given[0]] is None:
+            raise ValueError(f"{given[0]} must not be null")
+    return data
+
+
 class JobCreate(BaseModel):
     """A job submission: a case inline, or the id of a stored case (exactly one)."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", json_schema_extra=one_of_case_schema)
 
     case: Case | None = Field(None, description="The case to run (stored as a new case)")
-    case_id: str | None = Field(None, min_length=1, max_length=64, description="A stored case")
+    case_id: str | None = Field(
+        None, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$", description="A stored case"
+    )
 
-    @model_validator(mode="after")
-    def _exactly_one(self) -> JobCreate:
-        if (self.case is None) == (self.case_id is None):
-            raise ValueError("give exactly one of case (the case inline) or case_id")
-        return self
+    @model_validator(mode="before")
+    @classmethod
+    def _exactly_one(cls, data: Any) -> Any:
+        return exactly_one_case(data)
 
 
 class JobErrorPublic(BaseModel):

@@ -7,7 +7,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from app.api.models import JobPublic
+from app.api.models import JobPublic, exactly_one_case, one_of_case_schema
 from moorlab.case import Case
 from moorlab.states import JobState
 
@@ -15,20 +15,23 @@ from moorlab.states import JobState
 class StudyCreate(BaseModel):
     """A study submission: a case with a ``study`` section inline, or the id of a stored one."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", json_schema_extra=one_of_case_schema)
 
     case: Case | None = Field(
         None, description="The case with its study section (stored as a new case)"
     )
     case_id: str | None = Field(
-        None, min_length=1, max_length=64, description="A stored case with a study section"
+        None,
+        min_length=1,
+        max_length=64,
+        pattern=r"^[A-Za-z0-9_-]+$",
+        description="A stored case with a study section",
     )
 
-    @model_validator(mode="after")
-    def _exactly_one(self) -> StudyCreate:
-        if (self.case is None) == (self.case_id is None):
-            raise ValueError("give exactly one of case (the case inline) or case_id")
-        return self
+    @model_validator(mode="before")
+    @classmethod
+    def _exactly_one(cls, data: Any) -> Any:
+        return exactly_one_case(data)
 
 
 class StudyVariantPublic(BaseModel):

@@ -15,7 +15,7 @@ from fastapi import APIRouter, Query, Request, Response
 from sqlalchemy.orm import Session
 
 from app import plots
-from app.api.deps import CurrentOwner, SessionDep
+from app.api.deps import MAX_ABSCISSA, MAX_SEED_INDEX, CurrentOwner, SessionDep
 from app.api.results_query import cached, parse_patterns, result_meta, succeeded_job
 from app.pages.plan import plan_geometry
 from app.pages.plot_specs import TIME_BLOCK, available_plots, find_plot
@@ -37,9 +37,19 @@ Channels = Annotated[
         "block's first channel and the line tensions)",
     ),
 ]
-Seed = Annotated[int, Query(ge=0, description="Seed of the series drawn")]
-Start = Annotated[float | None, Query(description="First abscissa drawn")]
-End = Annotated[float | None, Query(description="Last abscissa drawn")]
+Seed = Annotated[int, Query(ge=0, le=MAX_SEED_INDEX, description="Seed of the series drawn")]
+Start = Annotated[
+    float | None,
+    Query(
+        ge=-MAX_ABSCISSA, le=MAX_ABSCISSA, allow_inf_nan=False, description="First abscissa drawn"
+    ),
+]
+End = Annotated[
+    float | None,
+    Query(
+        ge=-MAX_ABSCISSA, le=MAX_ABSCISSA, allow_inf_nan=False, description="Last abscissa drawn"
+    ),
+]
 
 
 def job_plots(

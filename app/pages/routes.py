@@ -16,6 +16,7 @@ from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 
+from app.api.body import document_problem, off_loop, read_limited
 from app.api.deps import CurrentOwner, SessionDep, SettingsDep
 from app.api.models import JobCreate
 from app.api.routes.jobs import _submit, job_public
@@ -27,6 +28,8 @@ from app.pages.templating import templates
 from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
 from app.problems import ProblemError
 from moorlab import export
+from moorlab.case import Case
+from moorlab.case.io import format_for
 from moorlab.states import FINISHED_STATES, JOB_STATES
 from store import cases, jobs, result_reads
 
@@ -176,18 +179,18 @@ def submit_page(request: Request) -> Response:
 async def submit_case(
     request: Request, session: SessionDep, owner: CurrentOwner, settings: SettingsDep
 ) -> Response:
+    try:
+        # The whole body within the limit before anything is parsed or spooled (a chunked
+        # upload too); the form is then parsed from it.
+        request._body = await read_limited(request, settings.max_body_bytes)
+    except ProblemError as exc:
+        return _submit_form(request, status_code=exc.status, file_error=exc.detail)
     form = await request.form(max_files=1, max_fields=10, max_part_size=settings.max_body_bytes)
     upload = form.get("case_file")
     text, filename = "", ""
     if isinstance(upload, UploadFile) and upload.filename:
         filename = upload.filename
         raw = await upload.read(settings.max_body_bytes + 1)
-        if len(raw) > settings.max_body_bytes:
-            return _submit_form(
-                request,
-                status_code=413,
-                file_error=f"the file is larger than the limit of {settings.max_body_bytes} bytes",
-            )
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError:
@@ -195,13 +198,29 @@ async def submit_case(
     if not text.strip():
         pasted = form.get("case_text")
         text = pasted if isinstance(pasted, str) else ""
+    fmt = format_for(filename=filename)
+    if fmt == "yaml" and len(text.encode("utf-8", "surrogatepass")) > settings.max_yaml_body_bytes:
+        return _submit_form(
+            request,
+            status_code=413,
+            filename=filename,
+            file_error=f"the YAML file is larger than the limit of {settings.max_yaml_body_bytes} "
+            "bytes (MOORLAB_MAX_YAML_BODY_BYTES)",
+        )
     try:
-        data = parse_case_file(text, filename)
+        data, case, errors = await off_loop(settings, _read_upload, text, filename)
     except CaseFileError as exc:
         return _submit_form(
-            request, status_code=400, text=text, filename=filename, file_error=str(exc)
+            request,
+            status_code=document_problem(exc).status,
+            text=text,
+            filename=filename,
+            file_error=str(exc),
         )
-    case, errors = validate_case(data)
+    except ProblemError as exc:
+        return _submit_form(
+            request, status_code=exc.status, text=text, filename=filename, file_error=exc.detail
+        )
     if case is None:
         return _submit_form(
             request,
@@ -222,3 +241,12 @@ async def submit_case(
             request, status_code=exc.status, text=text, filename=filename, file_error=exc.detail
         )
     return RedirectResponse(f"/jobs/{rec.id}", status_code=303)
+
+
+def _read_upload(
+    text: str, filename: str
+) -> tuple[dict[str, Any], Case | None, list[dict[str, str]]]:
+    """Parse and validate an uploaded case (in a worker thread: see app.api.body.off_loop)."""
+    data = parse_case_file(text, filename)
+    case, errors = validate_case(data)
+    return data, case, errors

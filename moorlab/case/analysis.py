@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
@@ -188,7 +189,7 @@ class TimeDomainAnalysis(CaseModel):
                     f"at most {MAX_STEPS:,} are allowed (raise dt_s)"
                 )
             ratio = self.output_interval_s / self.dt_s
-            if abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
+            if not math.isfinite(ratio) or abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
                 raise ValueError(
                     f"output_interval_s {self.output_interval_s:g} s must be a multiple of "
                     f"dt_s {self.dt_s:g} s"

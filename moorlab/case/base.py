@@ -10,9 +10,13 @@ FIELD_ERRORS = "case_field_errors"
 
 
 class CaseModel(BaseModel):
-    """Base of every case-file model: unknown keys are errors, models are immutable."""
+    """Base of every case-file model: unknown keys are errors, models are immutable, and every
+    float is finite (``allow_inf_nan=False``: NaN, infinity, and strings or numbers such as
+    ``"inf"`` or ``1e400`` that would read as them, are refused with the field named)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    model_config = ConfigDict(
+        extra="forbid", frozen=True, populate_by_name=True, allow_inf_nan=False
+    )
 
 
 def field_errors(problems: list[tuple[str, str]]) -> PydanticCustomError:

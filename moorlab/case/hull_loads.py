@@ -10,12 +10,17 @@ from the bow (0 = head-on, 90 = from port, 180 = from astern); coefficients in b
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
 from moorlab.case.base import CaseModel
 from moorlab.hydro_data import NAME_PATTERN, available
+
+
+def _database_enum(schema: dict[str, Any]) -> None:
+    """The bundled databases as the field's ``enum`` in the JSON Schema (and the OpenAPI spec)."""
+    schema["enum"] = list(available())
 
 
 class Hydrodynamics(CaseModel):
@@ -29,6 +34,7 @@ class Hydrodynamics(CaseModel):
     database: str = Field(
         pattern=NAME_PATTERN,
         description="Name of a bundled hydrodynamic database, e.g. fpso_dicas (not a path)",
+        json_schema_extra=_database_enum,
     )
 
     @field_validator("database")

@@ -18,8 +18,9 @@ class CaseFileError(ValueError):
     values JSON cannot carry (NaN, infinity, dates), or not a mapping.
 
     ``kind`` says which (``encoding``, ``empty``, ``syntax``, ``not-json-safe``,
-    ``not-a-mapping``), so the API can answer 400 for a body it cannot read and 422 for one
-    that is read but is not an object.
+    ``not-a-mapping``, ``too-deep``, ``invalid-text``), so the API can answer 400 for a body
+    it cannot read and 422 for one that is read but is not an object or holds text no database
+    stores.
     """
 
     def __init__(self, message: str, kind: str = "syntax") -> None:
@@ -67,8 +68,10 @@ def parse_document(
     """Parse a JSON or YAML case document into a mapping: the one reader of case documents.
 
     YAML (the default: a superset of JSON) is read safely, without aliases; JSON refuses
-    ``NaN`` and ``Infinity``; either must give a mapping that JSON can carry. ``subject``
-    ("the request body", "the file") starts every message. Raises :class:`CaseFileError`.
+    ``NaN`` and ``Infinity``; either must give a mapping that JSON can carry, nested at most
+    :data:`MAX_DEPTH` deep, whose strings and keys hold no NUL character and no lone surrogate
+    (no database stores them). ``subject`` ("the request body", "the file") starts every
+    message. Raises :class:`CaseFileError`.
     """
     if isinstance(text, bytes):
         try:
@@ -91,6 +94,7 @@ def parse_document(
     except (ValueError, RecursionError) as exc:
         name = "JSON" if fmt == "json" else "YAML"
         raise CaseFileError(f"{subject} is not valid {name}: {exc}") from exc
+    check_text(data, subject=subject)
     try:
         json.dumps(data, allow_nan=False)
     except (TypeError, ValueError, RecursionError) as exc:
@@ -104,6 +108,52 @@ def parse_document(
             "not-a-mapping",
         )
     return data
+
+
+#: Deepest nesting of mappings and lists a case document may have (a case needs about 8).
+MAX_DEPTH = 32
+
+
+def _bad_text(value: str) -> str | None:
+    if "\x00" in value:
+        return "a NUL character (\\u0000)"
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        return "a lone surrogate (invalid Unicode, e.g. \\ud800)"
+    return None
+
+
+def check_text(data: Any, *, subject: str = "the case file") -> None:
+    """Refuse nesting deeper than :data:`MAX_DEPTH` and strings or keys that hold a NUL
+    character or a lone surrogate; the message names the field (``kind`` ``too-deep`` or
+    ``invalid-text``). Iterative, so a deep document cannot exhaust the stack."""
+    stack: list[tuple[str, Any, int]] = [("", data, 0)]
+    while stack:
+        path, value, depth = stack.pop()
+        if isinstance(value, str):
+            why = _bad_text(value)
+            if why is not None:
+                raise CaseFileError(
+                    f"{subject}: {path or 'the document'} holds {why}", "invalid-text"
+                )
+            continue
+        if not isinstance(value, dict | list):
+            continue
+        if depth >= MAX_DEPTH:
+            raise CaseFileError(
+                f"{subject} is nested deeper than {MAX_DEPTH} levels (at {path})", "too-deep"
+            )
+        items = value.items() if isinstance(value, dict) else enumerate(value)
+        for key, item in items:
+            where = f"{path}.{key}" if path else str(key)
+            if isinstance(key, str):
+                why = _bad_text(key)
+                if why is not None:
+                    raise CaseFileError(
+                        f"{subject}: a key in {path or 'the document'} holds {why}", "invalid-text"
+                    )
+            stack.append((where, item, depth + 1))
 
 
 def parse_case_text(text: str, *, fmt: str | None = None) -> dict[str, Any]:

@@ -280,7 +280,9 @@ def test_every_study_route_declares_its_errors(client: TestClient) -> None:
         for code in codes:
             assert "application/problem+json" in responses[code]["content"]
     body = spec["paths"]["/v1/studies"]["post"]["requestBody"]["content"]["application/json"]
-    assert body["schema"]["properties"]["case"]["anyOf"][0] == {"$ref": "#/components/schemas/Case"}
+    schema = body["schema"]
+    assert schema["properties"]["case"]["$ref"] == "#/components/schemas/Case"
+    assert schema["oneOf"] == [{"required": ["case"]}, {"required": ["case_id"]}]
 
 
 def test_the_whole_study_on_each_database(database_url: str) -> None:

@@ -54,8 +54,7 @@ async def create_case(
     owner: CurrentOwner,
     settings: SettingsDep,
 ) -> CasePublic:
-    data = await read_document(request, max_bytes=settings.max_body_bytes, allow_yaml=True)
-    case = validate_case(data)
+    case = await read_document(request, settings, allow_yaml=True, validate=validate_case)
     rec = await run_in_threadpool(cases.create_case, session=session, owner=owner, case=case)
     response.headers["Location"] = f"/v1/cases/{rec.id}"
     return case_public(rec)

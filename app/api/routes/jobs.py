@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 from urllib.parse import urlencode
 
 from fastapi import APIRouter, Header, Query, Request, Response
@@ -11,7 +11,7 @@ from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 
 from app.api.body import read_document
-from app.api.deps import CurrentOwner, SessionDep, SettingsDep
+from app.api.deps import MAX_OFFSET, CurrentOwner, SessionDep, SettingsDep
 from app.api.models import JobCreate, JobErrorPublic, JobList, JobPublic, duration_seconds
 from app.api.openapi_bodies import job_request_body
 from app.problems import ProblemError, problem_responses, validation_problem
@@ -89,11 +89,7 @@ async def submit_job(
         Header(max_length=200, description="Makes a retried submission return the same job"),
     ] = None,
 ) -> JobPublic:
-    data = await read_document(request, max_bytes=settings.max_body_bytes, allow_yaml=False)
-    try:
-        body = JobCreate.model_validate(data)
-    except ValidationError as exc:
-        raise validation_problem(exc, data, prefix="case.") from exc
+    body = await read_document(request, settings, allow_yaml=False, validate=_job_create)
     rec, created = await run_in_threadpool(
         _submit, session, owner, body, idempotency_key, settings.max_attempts
     )
@@ -101,6 +97,13 @@ async def submit_job(
     if not created:
         response.headers["Idempotent-Replayed"] = "true"
     return job_public(rec)
+
+
+def _job_create(data: dict[str, Any]) -> JobCreate:
+    try:
+        return JobCreate.model_validate(data)
+    except ValidationError as exc:
+        raise validation_problem(exc, data, prefix="case.") from exc
 
 
 def _conflict(key: str | None) -> ProblemError:
@@ -162,7 +165,7 @@ def list_jobs(
         str | None, Query(max_length=64, description="Only jobs of this case")
     ] = None,
     limit: Annotated[int, Query(ge=1, le=500, description="Page size")] = 50,
-    offset: Annotated[int, Query(ge=0, description="Jobs to skip")] = 0,
+    offset: Annotated[int, Query(ge=0, le=MAX_OFFSET, description="Jobs to skip")] = 0,
 ) -> JobList:
     page, total = jobs.list_jobs(
         session=session, owner=owner, state=state, case_id=case_id, limit=limit, offset=offset

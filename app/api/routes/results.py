@@ -11,7 +11,7 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import JSONResponse, StreamingResponse
 
-from app.api.deps import CurrentOwner, SessionDep
+from app.api.deps import MAX_ABSCISSA, MAX_SEED_INDEX, CurrentOwner, SessionDep
 from app.api.models import ResultMeta, SeriesPublic, SpectraPublic, StatisticsPublic
 from app.api.results_query import (
     DEFAULT_POINTS,
@@ -40,10 +40,28 @@ Channels = Annotated[
         description="Comma-separated channel names or globs, e.g. line.*.tension (default: all)",
     ),
 ]
-Start = Annotated[float | None, Query(description="First abscissa of the window (time: s)")]
-End = Annotated[float | None, Query(description="Last abscissa of the window (time: s)")]
+Start = Annotated[
+    float | None,
+    Query(
+        ge=-MAX_ABSCISSA,
+        le=MAX_ABSCISSA,
+        allow_inf_nan=False,
+        description="First abscissa of the window (time: s)",
+    ),
+]
+End = Annotated[
+    float | None,
+    Query(
+        ge=-MAX_ABSCISSA,
+        le=MAX_ABSCISSA,
+        allow_inf_nan=False,
+        description="Last abscissa of the window (time: s)",
+    ),
+]
 Step = Annotated[int, Query(ge=1, le=1_000_000, description="Keep every step-th sample")]
-Seed = Annotated[int | None, Query(ge=0, description="One seed (default: all seeds)")]
+Seed = Annotated[
+    int | None, Query(ge=0, le=MAX_SEED_INDEX, description="One seed (default: all seeds)")
+]
 Mode = Annotated[
     Literal["stride", "envelope"],
     Query(

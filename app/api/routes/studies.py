@@ -12,7 +12,7 @@ from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 
 from app.api.body import read_document
-from app.api.deps import CurrentOwner, SessionDep, SettingsDep
+from app.api.deps import MAX_OFFSET, CurrentOwner, SessionDep, SettingsDep
 from app.api.routes.jobs import job_public
 from app.api.study_models import (
     ComparisonRowPublic,
@@ -119,11 +119,7 @@ async def submit_study(
         Header(max_length=200, description="Makes a retried submission return the same study"),
     ] = None,
 ) -> StudyPublic:
-    data = await read_document(request, max_bytes=settings.max_body_bytes, allow_yaml=False)
-    try:
-        body = StudyCreate.model_validate(data)
-    except ValidationError as exc:
-        raise validation_problem(exc, data, prefix="case.") from exc
+    body = await read_document(request, settings, allow_yaml=False, validate=_study_create)
     rec, created = await run_in_threadpool(
         _submit, session, owner, body, idempotency_key, settings.max_attempts
     )
@@ -131,6 +127,13 @@ async def submit_study(
     if not created:
         response.headers["Idempotent-Replayed"] = "true"
     return study_public(rec)
+
+
+def _study_create(data: dict[str, Any]) -> StudyCreate:
+    try:
+        return StudyCreate.model_validate(data)
+    except ValidationError as exc:
+        raise validation_problem(exc, data, prefix="case.") from exc
 
 
 def _stored_case(session: Session, owner: str, case_id: str) -> Case:
@@ -187,7 +190,7 @@ def list_studies(
     session: SessionDep,
     owner: CurrentOwner,
     limit: Annotated[int, Query(ge=1, le=500, description="Page size")] = 50,
-    offset: Annotated[int, Query(ge=0, description="Studies to skip")] = 0,
+    offset: Annotated[int, Query(ge=0, le=MAX_OFFSET, description="Studies to skip")] = 0,
 ) -> StudyList:
     page, total = studies.list_studies(session=session, owner=owner, limit=limit, offset=offset)
     next_url = None
