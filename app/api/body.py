@@ -16,6 +16,7 @@ import anyio
 import anyio.to_thread
 from fastapi import Request
 
+from app.api.parsing import parse_in_process
 from app.problems import ProblemError
 from moorlab.case.io import (
     JSON_MEDIA_TYPES,
@@ -86,12 +87,16 @@ async def off_loop(settings: Settings, fn: Callable[..., T], *args: Any) -> T:
         with anyio.fail_after(settings.parse_time_limit_s):
             return await anyio.to_thread.run_sync(partial(fn, *args), abandon_on_cancel=True)
     except TimeoutError as exc:
-        raise ProblemError(
-            413,
-            f"the request body took longer than {settings.parse_time_limit_s:g} s to read; "
-            "send a smaller document",
-            kind="request-body-too-costly",
-        ) from exc
+        raise _too_costly(settings) from exc
+
+
+def _too_costly(settings: Settings) -> ProblemError:
+    return ProblemError(
+        413,
+        f"the request body took longer than {settings.parse_time_limit_s:g} s to read; "
+        "send a smaller document",
+        kind="request-body-too-costly",
+    )
 
 
 def _parse(raw: bytes, fmt: DocumentFormat) -> dict[str, Any]:
@@ -130,7 +135,18 @@ async def read_document(
             request, settings.max_yaml_body_bytes, setting="MOORLAB_MAX_YAML_BODY_BYTES"
         )
 
-    def parse_and_validate() -> T:
-        return validate(_parse(raw, "json" if is_json else "yaml"))
+    if is_json:
+        return await off_loop(settings, lambda: validate(_parse(raw, "json")))
+    data = await parse_yaml(settings, raw, subject="the request body")
+    return await off_loop(settings, validate, data)
 
-    return await off_loop(settings, parse_and_validate)
+
+async def parse_yaml(settings: Settings, raw: bytes | str, *, subject: str) -> dict[str, Any]:
+    """A YAML document parsed in the parser process pool (:mod:`app.api.parsing`), within
+    ``settings.parse_time_limit_s``; a 400/422 problem for a bad document, 413 past the limit."""
+    try:
+        return await parse_in_process(raw, "yaml", subject, settings.parse_time_limit_s)
+    except CaseFileError as exc:
+        raise document_problem(exc) from exc
+    except TimeoutError as exc:
+        raise _too_costly(settings) from exc

@@ -19,6 +19,7 @@ from starlette.datastructures import UploadFile
 from app.api.body import document_problem, off_loop, read_limited
 from app.api.deps import CurrentOwner, SessionDep, SettingsDep
 from app.api.models import JobCreate
+from app.api.parsing import parse_in_process
 from app.api.routes.jobs import _submit, job_public
 from app.pages import view
 from app.pages.plan import plan_geometry
@@ -28,7 +29,6 @@ from app.pages.templating import templates
 from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
 from app.problems import ProblemError
 from moorlab import export
-from moorlab.case import Case
 from moorlab.case.io import format_for
 from moorlab.states import FINISHED_STATES, JOB_STATES
 from store import cases, jobs, result_reads
@@ -208,7 +208,18 @@ async def submit_case(
             "bytes (MOORLAB_MAX_YAML_BODY_BYTES)",
         )
     try:
-        data, case, errors = await off_loop(settings, _read_upload, text, filename)
+        if fmt == "yaml":  # in the parser process pool, as the API's YAML bodies
+            data = await parse_in_process(text, fmt, "the file", settings.parse_time_limit_s)
+        else:
+            data = await off_loop(settings, parse_case_file, text, filename)
+        case, errors = await off_loop(settings, validate_case, data)
+    except TimeoutError:
+        return _submit_form(
+            request,
+            status_code=413,
+            filename=filename,
+            file_error=f"the file took longer than {settings.parse_time_limit_s:g} s to read",
+        )
     except CaseFileError as exc:
         return _submit_form(
             request,
@@ -241,12 +252,3 @@ async def submit_case(
             request, status_code=exc.status, text=text, filename=filename, file_error=exc.detail
         )
     return RedirectResponse(f"/jobs/{rec.id}", status_code=303)
-
-
-def _read_upload(
-    text: str, filename: str
-) -> tuple[dict[str, Any], Case | None, list[dict[str, str]]]:
-    """Parse and validate an uploaded case (in a worker thread: see app.api.body.off_loop)."""
-    data = parse_case_file(text, filename)
-    case, errors = validate_case(data)
-    return data, case, errors

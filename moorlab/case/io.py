@@ -27,6 +27,10 @@ class CaseFileError(ValueError):
         super().__init__(message)
         self.kind = kind
 
+    def __reduce__(self) -> tuple[type[CaseFileError], tuple[str, str]]:
+        # pickled with its kind (the API parses YAML in a separate process)
+        return (CaseFileError, (str(self), self.kind))
+
 
 DocumentFormat = Literal["json", "yaml"]
 JSON_MEDIA_TYPES = frozenset({"application/json"})

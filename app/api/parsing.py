@@ -1,0 +1,65 @@
+"""Parsing YAML documents in a separate process, so that no request can stall the API.
+
+PyYAML's C loader composes a whole document in C while holding the GIL: in a thread, a 250 kB
+YAML body would still freeze the event loop for a second or more. One small, shared process pool
+(spawned on first use) parses YAML instead; the loop only awaits it, within the time limit, and a
+parse past the limit has its process killed. JSON, which the standard library reads in
+milliseconds, is parsed in a thread (:func:`app.api.body.off_loop`).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import multiprocessing
+import threading
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+from moorlab.case.io import DocumentFormat, parse_document
+
+#: Processes parsing YAML at once (further bodies wait their turn; each is bounded in size).
+PARSERS = 2
+
+_lock = threading.Lock()
+_pool: ProcessPoolExecutor | None = None
+
+
+def _get_pool() -> ProcessPoolExecutor:
+    global _pool
+    with _lock:
+        if _pool is None:
+            _pool = ProcessPoolExecutor(
+                max_workers=PARSERS, mp_context=multiprocessing.get_context("spawn")
+            )
+        return _pool
+
+
+def _discard_pool(pool: ProcessPoolExecutor) -> None:
+    """Kill the pool's processes (one is stuck past the time limit) and forget the pool."""
+    global _pool
+    with _lock:
+        if _pool is pool:
+            _pool = None
+    for proc in list(getattr(pool, "_processes", {}).values()):
+        with contextlib.suppress(Exception):
+            proc.kill()
+    pool.shutdown(wait=False, cancel_futures=True)
+
+
+async def parse_in_process(
+    raw: bytes | str, fmt: DocumentFormat, subject: str, time_limit_s: float
+) -> dict[str, Any]:
+    """:func:`moorlab.case.io.parse_document` in the parser pool; raises its ``CaseFileError``,
+    or ``TimeoutError`` past ``time_limit_s`` (the parsing process is then killed)."""
+    pool = _get_pool()
+    future = asyncio.get_running_loop().run_in_executor(pool, _parse, raw, fmt, subject)
+    try:
+        return await asyncio.wait_for(future, time_limit_s)
+    except TimeoutError:
+        _discard_pool(pool)
+        raise
+
+
+def _parse(raw: bytes | str, fmt: DocumentFormat, subject: str) -> dict[str, Any]:
+    return parse_document(raw, fmt=fmt, subject=subject)
