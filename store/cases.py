@@ -10,14 +10,16 @@ import json
 from typing import Any
 
 from sqlalchemy import select
+from sqlalchemy.dialects.postgresql import insert as pg_insert
+from sqlalchemy.dialects.sqlite import insert as sqlite_insert
 from sqlalchemy.orm import Session
 
 from moorlab.case import Case
 from store.db import transactional
-from store.models import CaseRow
+from store.models import CaseRow, new_id, utcnow
 from store.records import CaseRecord
 
-__all__ = ["canonical_json", "content_hash", "create_case", "get_case"]
+__all__ = ["canonical_json", "content_hash", "create_case", "get_case", "insert_or_select_case"]
 
 
 def canonical_json(data: Any) -> str:
@@ -38,18 +40,42 @@ def create_case(*, session: Session, owner: str, case: Case) -> CaseRecord:
     a retried inline job submission with an Idempotency-Key finds its earlier job.
     """
     data = json.loads(canonical_json(case.model_dump(mode="json")))
-    digest = content_hash(data)
-    existing = session.scalars(
-        select(CaseRow)
-        .where(CaseRow.owner == owner, CaseRow.content_hash == digest)
-        .order_by(CaseRow.created_at)
-    ).first()
-    if existing is not None:
-        return CaseRecord.from_row(existing)
-    row = CaseRow(owner=owner, name=case.name, content_hash=digest, case_json=data)
-    session.add(row)
-    session.flush()
+    case_id = insert_or_select_case(session, owner=owner, name=case.name, data=data)
+    row = session.get(CaseRow, case_id)
+    assert row is not None
     return CaseRecord.from_row(row)
+
+
+def insert_or_select_case(session: Session, *, owner: str, name: str, data: dict[str, Any]) -> str:
+    """The id of the owner's case with this content (canonical JSON ``data``), inserted in the
+    caller's transaction if new.
+
+    One statement decides: ``INSERT ... ON CONFLICT (owner, content_hash) DO NOTHING`` against
+    the unique index, then the row is read. Concurrent submissions of one new case (retries
+    with one Idempotency-Key) thus share one case row on every database: a loser waits for the
+    winner's commit (PostgreSQL) or its write lock (SQLite) and reads the winner's row.
+    """
+    digest = content_hash(data)
+    dialect = session.get_bind().dialect.name
+    values = {
+        "id": new_id(),
+        "owner": owner,
+        "name": name,
+        "content_hash": digest,
+        "case_json": data,
+        "created_at": utcnow(),
+    }
+    insert = pg_insert if dialect == "postgresql" else sqlite_insert
+    session.execute(
+        insert(CaseRow)
+        .values(**values)
+        .on_conflict_do_nothing(index_elements=["owner", "content_hash"])
+    )
+    case_id = session.scalar(
+        select(CaseRow.id).where(CaseRow.owner == owner, CaseRow.content_hash == digest)
+    )
+    assert case_id is not None
+    return case_id
 
 
 @transactional

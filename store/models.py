@@ -97,7 +97,8 @@ class CaseRow(Base):
 
     __table_args__ = (
         Index(None, "owner", "created_at"),
-        Index(None, "owner", "content_hash"),
+        # one row per owner and content: the case deduplication's insert-or-select (0003)
+        Index(None, "owner", "content_hash", unique=True),
     )
 
 

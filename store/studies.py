@@ -22,7 +22,7 @@ from sqlalchemy.orm import Session
 from moorlab.case import Case
 from moorlab.compare import ComparisonRow, comparison_rows
 from moorlab.results import select_channels
-from store.cases import canonical_json, content_hash
+from store.cases import canonical_json, content_hash, insert_or_select_case
 from store.db import transactional
 from store.jobs import cancel_jobs_where
 from store.models import CaseRow, JobRow, StudyRow, utcnow
@@ -121,18 +121,7 @@ def overall_progress(progresses: Sequence[float]) -> float:
 def _case_id(session: Session, owner: str, data: dict[str, Any]) -> str:
     """The id of the owner's case with this content, added (not committed) if new."""
     data = json.loads(canonical_json(data))
-    digest = content_hash(data)
-    existing = session.scalars(
-        select(CaseRow.id)
-        .where(CaseRow.owner == owner, CaseRow.content_hash == digest)
-        .order_by(CaseRow.created_at)
-    ).first()
-    if existing is not None:
-        return existing
-    row = CaseRow(owner=owner, name=str(data.get("name", "")), content_hash=digest, case_json=data)
-    session.add(row)
-    session.flush()
-    return row.id
+    return insert_or_select_case(session, owner=owner, name=str(data.get("name", "")), data=data)
 
 
 def _study_by_key(session: Session, owner: str, key: str) -> StudyRow | None:
