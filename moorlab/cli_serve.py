@@ -17,6 +17,8 @@ from typing import Any, TextIO
 
 import httpx
 
+from moorlab.supervisor import WorkerSupervisor, watch_parent
+
 log = logging.getLogger("moorlab.cli")
 
 EXAMPLE = "fpso_dicas_static.yaml"
@@ -48,8 +50,13 @@ def worker_command(database_url: str) -> list[str]:
 
 
 def start_workers(database_url: str, n: int) -> list[subprocess.Popen[bytes]]:
-    env = child_environment()
-    return [subprocess.Popen(worker_command(database_url), env=env) for _ in range(n)]
+    return [start_worker(database_url) for _ in range(n)]
+
+
+def start_worker(database_url: str) -> subprocess.Popen[bytes]:
+    """One worker process, told to stop when this process dies (``MOORLAB_SUPERVISED``)."""
+    env = {**child_environment(), "MOORLAB_SUPERVISED": "1"}
+    return subprocess.Popen(worker_command(database_url), env=env)
 
 
 def stop_processes(procs: list[subprocess.Popen[Any]], grace_s: float = STOP_GRACE_S) -> None:
@@ -86,7 +93,9 @@ def serve(*, host: str, port: int, workers: int, database_url: str) -> int:
 
     migrate_database(database_url)
     app = create_app(Settings(database_url=database_url))
-    procs = start_workers(database_url, workers)
+    supervisor = WorkerSupervisor(lambda: start_worker(database_url), workers)
+    supervisor.begin()
+    app.state.workers = supervisor  # /readyz reports its live count
 
     def on_term(signum: int, _frame: Any) -> None:
         raise _Terminated()
@@ -102,15 +111,20 @@ def serve(*, host: str, port: int, workers: int, database_url: str) -> int:
         return 0
     finally:
         signal.signal(signal.SIGTERM, previous)
-        stop_processes(procs)
+        stop_processes(supervisor.stop())
 
 
 def worker(*, database_url: str) -> int:
     """One worker process in the foreground (SIGTERM/SIGINT stop it after releasing its job).
 
-    Runs the same entry point as ``python -m workers`` so that job logs reach stderr.
+    Runs the same entry point as ``python -m workers`` so that job logs reach stderr. Started
+    by ``moorlab serve`` (``MOORLAB_SUPERVISED`` set), it stops when serve dies, even by SIGKILL
+    (:func:`moorlab.supervisor.watch_parent`).
     """
     from workers.__main__ import main as worker_main
+
+    if os.environ.get("MOORLAB_SUPERVISED") == "1":
+        watch_parent()
 
     return worker_main(["--database", database_url])
 

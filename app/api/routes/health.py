@@ -24,14 +24,28 @@ def healthz() -> dict[str, str]:
     return {"status": "ok"}
 
 
-@router.get("/readyz", summary="Readiness: the database answers", responses=problem_responses(503))
-def readyz(session: SessionDep) -> dict[str, str]:
+@router.get(
+    "/readyz",
+    summary="Readiness: the database answers",
+    description="`workers` is the number of live worker processes of `moorlab serve` and "
+    "`workers_expected` the number it keeps running (both null when the API runs without its "
+    "own workers). The serve process supervises its workers and the API runs in it, so the "
+    "count is the supervisor's own.",
+    responses=problem_responses(503),
+)
+def readyz(request: Request, session: SessionDep) -> dict[str, str | int | None]:
     try:
         session.execute(text("SELECT 1"))
     except SQLAlchemyError as exc:
         log.warning("readiness check failed: %s", exc)
         raise ProblemError(503, "the database is not reachable", kind="not-ready") from exc
-    return {"status": "ready", "database": session.get_bind().dialect.name}
+    supervisor = getattr(request.app.state, "workers", None)
+    return {
+        "status": "ready",
+        "database": session.get_bind().dialect.name,
+        "workers": supervisor.live() if supervisor is not None else None,
+        "workers_expected": supervisor.expected if supervisor is not None else None,
+    }
 
 
 @router.get(
