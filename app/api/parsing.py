@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import logging
 import multiprocessing
 import threading
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 from moorlab.case.io import DocumentFormat, parse_document
+
+log = logging.getLogger("moorlab.api")
 
 #: Processes parsing YAML at once (further bodies wait their turn; each is bounded in size).
 PARSERS = 2

@@ -170,6 +170,23 @@ def _submit_form(
     )
 
 
+def _invalid_form(
+    request: Request,
+    text: str,
+    filename: str,
+    data: dict[str, Any],
+    errors: list[dict[str, str]],
+) -> Response:
+    return _submit_form(
+        request,
+        status_code=422,
+        text=text,
+        filename=filename,
+        tree=field_tree(data, errors),
+        errors=errors,
+    )
+
+
 @router.get("/submit", response_class=HTMLResponse)
 def submit_page(request: Request) -> Response:
     return _submit_form(request)
@@ -233,14 +250,8 @@ async def submit_case(
             request, status_code=exc.status, text=text, filename=filename, file_error=exc.detail
         )
     if case is None:
-        return _submit_form(
-            request,
-            status_code=422,
-            text=text,
-            filename=filename,
-            tree=field_tree(data, errors),
-            errors=errors,
-        )
+        # the field tree of a large document takes a while to build and render: in a thread
+        return await run_in_threadpool(_invalid_form, request, text, filename, data, errors)
     token = form.get("token")
     key = f"page-{token}" if isinstance(token, str) and token.isalnum() else None
     try:
