@@ -11,15 +11,22 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import ctypes
 import logging
 import multiprocessing
+import os
+import signal
+import sys
 import threading
+import time
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 from moorlab.case.io import DocumentFormat, parse_document
 
 log = logging.getLogger("moorlab.api")
+
+PR_SET_PDEATHSIG = 1
 
 #: Processes parsing YAML at once (further bodies wait their turn; each is bounded in size).
 PARSERS = 2
@@ -33,7 +40,10 @@ def _get_pool() -> ProcessPoolExecutor:
     with _lock:
         if _pool is None:
             _pool = ProcessPoolExecutor(
-                max_workers=PARSERS, mp_context=multiprocessing.get_context("spawn")
+                max_workers=PARSERS,
+                mp_context=multiprocessing.get_context("spawn"),
+                initializer=_die_with_parent,
+                initargs=(os.getpid(),),
             )
         return _pool
 
@@ -62,6 +72,21 @@ async def parse_in_process(
     except TimeoutError:
         _discard_pool(pool)
         raise
+
+
+def _die_with_parent(parent: int) -> None:
+    """In a parser process: end when the API process ends, even by SIGKILL (Linux:
+    ``PR_SET_PDEATHSIG``; everywhere: a thread polling ``getppid``)."""
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(OSError, AttributeError):
+            ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os.kill(os.getpid(), signal.SIGKILL)
+
+    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
 
 
 def _parse(raw: bytes | str, fmt: DocumentFormat, subject: str) -> dict[str, Any]:

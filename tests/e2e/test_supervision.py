@@ -97,10 +97,19 @@ def test_killed_workers_are_restarted_and_the_queue_drains(tmp_path: Path) -> No
 
 def test_sigkill_of_serve_leaves_no_worker(tmp_path: Path) -> None:
     with serving(tmp_path, f"sqlite:///{tmp_path / 'db.sqlite'}", workers=2) as (base, proc):
-        with httpx.Client(base_url=base, timeout=10) as c:
+        with httpx.Client(base_url=base, timeout=30) as c:
             _wait(lambda: _workers(c) == 2, 10, "two workers running")
-        workers = children(proc.pid)
-        assert len(workers) == 2
+            workers = children(proc.pid)
+            assert len(workers) == 2
+            # a YAML body starts the API's parser processes: they must go too
+            r = c.post(
+                "/v1/cases",
+                content=EXAMPLE.read_bytes(),
+                headers={"Content-Type": "application/yaml"},
+            )
+            assert r.status_code == 201, r.text
+        everything = children(proc.pid)
+        assert len(everything) > len(workers)
         proc.send_signal(signal.SIGKILL)
         proc.wait(timeout=10)
-        _wait(lambda: not any(_alive(w) for w in workers), 20, "the workers stopped")
+        _wait(lambda: not any(_alive(p) for p in everything), 20, "every child stopped")

@@ -368,3 +368,23 @@ def test_every_405_lists_every_method_of_its_path(client: Any) -> None:
         assert r.status_code == 405
         assert r.headers["allow"] == allowed
         assert r.json()["status"] == 405
+
+
+def test_a_500_closes_its_connection(database_url: str) -> None:
+    from fastapi.testclient import TestClient
+
+    from app.main import create_app
+    from moorlab.settings import Settings
+
+    app = create_app(Settings(database_url=database_url))
+
+    def boom() -> None:
+        raise RuntimeError("a bug")
+
+    app.add_api_route("/boom", boom)
+    with TestClient(app, raise_server_exceptions=False) as c:
+        r = c.get("/boom")
+        assert r.status_code == 500
+        assert r.headers["connection"] == "close"
+        assert r.headers["content-type"].startswith(PROBLEM)
+        assert c.get("/healthz").status_code == 200
