@@ -11,12 +11,10 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import ctypes
 import logging
 import multiprocessing
 import os
 import signal
-import sys
 import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -25,8 +23,6 @@ from typing import Any
 from moorlab.case.io import DocumentFormat, parse_document
 
 log = logging.getLogger("moorlab.api")
-
-PR_SET_PDEATHSIG = 1
 
 #: Processes parsing YAML at once (further bodies wait their turn; each is bounded in size).
 PARSERS = 2
@@ -66,8 +62,8 @@ async def parse_in_process(
     """:func:`moorlab.case.io.parse_document` in the parser pool; raises its ``CaseFileError``,
     or ``TimeoutError`` past ``time_limit_s`` (the parsing process is then killed)."""
     pool = _get_pool()
-    future = asyncio.get_running_loop().run_in_executor(pool, _parse, raw, fmt, subject)
     try:
+        future = asyncio.get_running_loop().run_in_executor(pool, _parse, raw, fmt, subject)
         return await asyncio.wait_for(future, time_limit_s)
     except TimeoutError:
         _discard_pool(pool)
@@ -75,11 +71,9 @@ async def parse_in_process(
 
 
 def _die_with_parent(parent: int) -> None:
-    """In a parser process: end when the API process ends, even by SIGKILL (Linux:
-    ``PR_SET_PDEATHSIG``; everywhere: a thread polling ``getppid``)."""
-    if sys.platform.startswith("linux"):
-        with contextlib.suppress(OSError, AttributeError):
-            ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    """In a parser process: end when the API process ends, even by SIGKILL (a thread polls
+    ``getppid``). Not ``PR_SET_PDEATHSIG``: it follows the parent *thread*, and the pool starts
+    processes from whichever thread submits (a test client's event-loop thread, which ends)."""
 
     def watch() -> None:
         while os.getppid() == parent:
