@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 import json
 from collections.abc import Callable, Iterator
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -209,7 +210,7 @@ CASES: list[tuple[str, str, str, dict[str, Any], int]] = [
         "oversized chunked JSON",
         "POST",
         "/v1/jobs",
-        {"content": _chunks(b" " * (MAX_BODY * 3)), "headers": JSON},
+        {"content": partial(_chunks, b" " * (MAX_BODY * 3)), "headers": JSON},
         413,
     ),
     (
@@ -223,7 +224,7 @@ CASES: list[tuple[str, str, str, dict[str, Any], int]] = [
         "oversized chunked YAML",
         "POST",
         "/v1/cases",
-        {"content": _chunks(b"#" * (MAX_YAML * 2)), "headers": YAML},
+        {"content": partial(_chunks, b"#" * (MAX_YAML * 2)), "headers": YAML},
         413,
     ),
     (
@@ -278,6 +279,8 @@ def client(database_url: str) -> Iterator[Any]:
 def test_bad_input_is_a_problem(
     client: Any, method: str, url: str, kwargs: dict[str, Any], status: int
 ) -> None:
+    if callable(kwargs.get("content")):  # a chunked body: a fresh generator for each run
+        kwargs = {**kwargs, "content": kwargs["content"]()}
     r = client.request(method, url, **kwargs)
     assert r.status_code == status, r.text[:500]
     if not url.startswith(("/jobs", "/static")):
