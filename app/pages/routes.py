@@ -26,7 +26,13 @@ from app.pages.plan import plan_geometry
 from app.pages.plot_specs import available_plots
 from app.pages.stats_table import seed_choices, statistics_tables
 from app.pages.templating import templates
-from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
+from app.pages.upload import (
+    CaseFileError,
+    field_tree,
+    parse_case_file,
+    tree_fits,
+    validate_case,
+)
 from app.problems import ProblemError
 from moorlab import export
 from moorlab.case.io import format_for
@@ -182,7 +188,7 @@ def _invalid_form(
         status_code=422,
         text=text,
         filename=filename,
-        tree=field_tree(data, errors),
+        tree=field_tree(data, errors) if tree_fits(data) else None,
         errors=errors,
     )
 

@@ -71,7 +71,7 @@ def test_healthz_answers_while_a_maximal_yaml_body_is_parsed(server: str, where:
     latencies = []
     with httpx.Client(timeout=10) as c:
         time.sleep(0.3)  # the upload is in and being parsed
-        while not done.is_set() and len(latencies) < 40:
+        while not done.is_set():
             t0 = time.perf_counter()
             assert c.get(f"{server}/healthz").status_code == 200
             latencies.append(time.perf_counter() - t0)
