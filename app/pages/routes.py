@@ -16,17 +16,26 @@ from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 
+from app.api.body import document_problem, off_loop, read_limited
 from app.api.deps import CurrentOwner, SessionDep, SettingsDep
 from app.api.models import JobCreate
+from app.api.parsing import parse_in_process
 from app.api.routes.jobs import _submit, job_public
 from app.pages import view
 from app.pages.plan import plan_geometry
 from app.pages.plot_specs import available_plots
 from app.pages.stats_table import seed_choices, statistics_tables
 from app.pages.templating import templates
-from app.pages.upload import CaseFileError, field_tree, parse_case_file, validate_case
+from app.pages.upload import (
+    CaseFileError,
+    field_tree,
+    parse_case_file,
+    tree_fits,
+    validate_case,
+)
 from app.problems import ProblemError
 from moorlab import export
+from moorlab.case.io import format_for
 from moorlab.states import FINISHED_STATES, JOB_STATES
 from store import cases, jobs, result_reads
 
@@ -167,6 +176,23 @@ def _submit_form(
     )
 
 
+def _invalid_form(
+    request: Request,
+    text: str,
+    filename: str,
+    data: dict[str, Any],
+    errors: list[dict[str, str]],
+) -> Response:
+    return _submit_form(
+        request,
+        status_code=422,
+        text=text,
+        filename=filename,
+        tree=field_tree(data, errors) if tree_fits(data) else None,
+        errors=errors,
+    )
+
+
 @router.get("/submit", response_class=HTMLResponse)
 def submit_page(request: Request) -> Response:
     return _submit_form(request)
@@ -176,18 +202,18 @@ def submit_page(request: Request) -> Response:
 async def submit_case(
     request: Request, session: SessionDep, owner: CurrentOwner, settings: SettingsDep
 ) -> Response:
+    try:
+        # The whole body within the limit before anything is parsed or spooled (a chunked
+        # upload too); the form is then parsed from it.
+        request._body = await read_limited(request, settings.max_body_bytes)
+    except ProblemError as exc:
+        return _submit_form(request, status_code=exc.status, file_error=exc.detail)
     form = await request.form(max_files=1, max_fields=10, max_part_size=settings.max_body_bytes)
     upload = form.get("case_file")
     text, filename = "", ""
     if isinstance(upload, UploadFile) and upload.filename:
         filename = upload.filename
         raw = await upload.read(settings.max_body_bytes + 1)
-        if len(raw) > settings.max_body_bytes:
-            return _submit_form(
-                request,
-                status_code=413,
-                file_error=f"the file is larger than the limit of {settings.max_body_bytes} bytes",
-            )
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError:
@@ -195,22 +221,43 @@ async def submit_case(
     if not text.strip():
         pasted = form.get("case_text")
         text = pasted if isinstance(pasted, str) else ""
-    try:
-        data = parse_case_file(text, filename)
-    except CaseFileError as exc:
-        return _submit_form(
-            request, status_code=400, text=text, filename=filename, file_error=str(exc)
-        )
-    case, errors = validate_case(data)
-    if case is None:
+    fmt = format_for(filename=filename)
+    if fmt == "yaml" and len(text.encode("utf-8", "surrogatepass")) > settings.max_yaml_body_bytes:
         return _submit_form(
             request,
-            status_code=422,
+            status_code=413,
+            filename=filename,
+            file_error=f"the YAML file is larger than the limit of {settings.max_yaml_body_bytes} "
+            "bytes (MOORLAB_MAX_YAML_BODY_BYTES)",
+        )
+    try:
+        if fmt == "yaml":  # in the parser process pool, as the API's YAML bodies
+            data = await parse_in_process(text, fmt, "the file", settings.parse_time_limit_s)
+        else:
+            data = await off_loop(settings, parse_case_file, text, filename)
+        case, errors = await off_loop(settings, validate_case, data)
+    except TimeoutError:
+        return _submit_form(
+            request,
+            status_code=413,
+            filename=filename,
+            file_error=f"the file took longer than {settings.parse_time_limit_s:g} s to read",
+        )
+    except CaseFileError as exc:
+        return _submit_form(
+            request,
+            status_code=document_problem(exc).status,
             text=text,
             filename=filename,
-            tree=field_tree(data, errors),
-            errors=errors,
+            file_error=str(exc),
         )
+    except ProblemError as exc:
+        return _submit_form(
+            request, status_code=exc.status, text=text, filename=filename, file_error=exc.detail
+        )
+    if case is None:
+        # the field tree of a large document takes a while to build and render: in a thread
+        return await run_in_threadpool(_invalid_form, request, text, filename, data, errors)
     token = form.get("token")
     key = f"page-{token}" if isinstance(token, str) and token.isalnum() else None
     try:
