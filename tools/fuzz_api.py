@@ -25,7 +25,7 @@ from sqlalchemy import create_engine, text
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from moorlab.cli_serve import free_port, python_command, wait_ready  # noqa: E402
+from moorlab.cli.serve import free_port, python_command, wait_ready  # noqa: E402
 from store.db import normalise_url  # noqa: E402
 
 POSTGRES_URL_ENV = "MOORLAB_TEST_POSTGRES_URL"

@@ -17,7 +17,7 @@ from typing import Any, TextIO
 
 import httpx
 
-from moorlab.supervisor import WorkerSupervisor, watch_parent
+from moorlab.cli.supervisor import WorkerSupervisor, watch_parent
 
 log = logging.getLogger("moorlab.cli")
 
@@ -119,7 +119,7 @@ def worker(*, database_url: str) -> int:
 
     Runs the same entry point as ``python -m workers`` so that job logs reach stderr. Started
     by ``moorlab serve`` (``MOORLAB_SUPERVISED`` set), it stops when serve dies, even by SIGKILL
-    (:func:`moorlab.supervisor.watch_parent`).
+    (:func:`moorlab.cli.supervisor.watch_parent`).
     """
     from workers.__main__ import main as worker_main
 

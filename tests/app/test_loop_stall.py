@@ -18,7 +18,7 @@ import pytest
 import uvicorn
 
 from app.main import create_app
-from moorlab.cli_serve import free_port
+from moorlab.cli.serve import free_port
 from moorlab.settings import Settings
 
 BOUND_S = 0.100

@@ -22,7 +22,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-log = logging.getLogger("moorlab.supervisor")
+log = logging.getLogger("moorlab.cli.supervisor")
 
 BACKOFF_FIRST_S = 1.0
 BACKOFF_MAX_S = 30.0
