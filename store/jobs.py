@@ -80,8 +80,10 @@ def submit_job(
         created_at=utcnow(),
     )
     session.add(row)
-    notify_queued(session)
     try:
+        # inside the try: the NOTIFY statement flushes the new row, which is where a concurrent
+        # submission with the same key shows up (a unique violation)
+        notify_queued(session)
         session.commit()
     except IntegrityError:
         # A concurrent submission with the same key won the race: answer with its job.

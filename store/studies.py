@@ -173,28 +173,30 @@ def submit_study(
         idempotency_key=idempotency_key,
         created_at=utcnow(),
     )
-    session.add(row)
-    session.flush()
-    for i, (name, member) in enumerate(members):
-        session.add(
-            JobRow(
-                owner=owner,
-                case_id=_case_id(session, owner, member.model_dump(mode="json")),
-                analysis=member.analysis.kind,
-                state="queued",
-                progress=0.0,
-                progress_message="queued",
-                attempts=0,
-                max_attempts=max_attempts,
-                cancel_requested=False,
-                # a microsecond apart: the queue (oldest first) runs them in order, base first
-                created_at=row.created_at + timedelta(microseconds=i),
-                study_id=row.id,
-                variant=name,
-            )
-        )
-    notify_queued(session)
     try:
+        session.add(row)
+        session.flush()
+        for i, (name, member) in enumerate(members):
+            session.add(
+                JobRow(
+                    owner=owner,
+                    case_id=_case_id(session, owner, member.model_dump(mode="json")),
+                    analysis=member.analysis.kind,
+                    state="queued",
+                    progress=0.0,
+                    progress_message="queued",
+                    attempts=0,
+                    max_attempts=max_attempts,
+                    cancel_requested=False,
+                    # a microsecond apart: the queue (oldest first) runs them in order, base first
+                    created_at=row.created_at + timedelta(microseconds=i),
+                    study_id=row.id,
+                    variant=name,
+                )
+            )
+        # the NOTIFY flushes too: a concurrent submission with the same key shows up in any
+        # flush of this transaction (a unique violation), so all of them are in the try
+        notify_queued(session)
         session.commit()
     except IntegrityError:
         # A concurrent submission with the same key won the race: answer with its study.

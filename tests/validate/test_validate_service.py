@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from tests.e2e.service import moorlab_command, serving
+from tests.hooks import slow_job_env
 from tests.validate.conftest import PASSING, WRONG, spread4_suite, write_suite
 
 pytestmark = pytest.mark.e2e
@@ -60,9 +61,15 @@ def test_the_reference_suite_passes_against_the_service(service: str, tmp_path: 
     assert "0 failed" in out.stdout
 
 
-def test_a_job_over_its_time_limit_fails_and_is_cancelled(service: str, tmp_path: Path) -> None:
+def test_a_job_over_its_time_limit_fails_and_is_cancelled(tmp_path: Path) -> None:
+    # a service whose jobs take 30 s: a warm worker runs this static job in well under the
+    # client's timeout otherwise, and the test would depend on the machine's speed
     suite = write_suite(tmp_path, spread4_suite(PASSING))
-    out = validate(str(suite), "--url", service, "--timeout", "0.01")
+    with serving(tmp_path, f"sqlite:///{tmp_path / 'db.sqlite'}", env=slow_job_env(30)) as (
+        slow_service,
+        _proc,
+    ):
+        out = validate(str(suite), "--url", slow_service, "--timeout", "0.5")
     assert out.returncode == 1
-    assert out.stdout.count("did not finish within 0.01 s") == 3
+    assert out.stdout.count("did not finish within 0.5 s") == 3
     assert "cancelled" in out.stdout
