@@ -78,36 +78,59 @@ def rk4(
     ys = np.empty((n_steps + 1,) + y0.shape)
     dys = np.empty_like(ys)
     y = np.array(y0, dtype=float)
-    h2, h6 = 0.5 * dt, dt / 6.0
     every = max(int(every), 1)
     for k in range(n_steps):
         j = 2 * k
         k1 = rhs(y, j)
         ys[k] = y
         dys[k] = k1
-        k2 = rhs(y + h2 * k1, j + 1)
-        k3 = rhs(y + h2 * k2, j + 1)
-        k4 = rhs(y + dt * k3, j + 2)
-        y = y + h6 * (k1 + k4 + 2.0 * (k2 + k3))
+        y = _rk4_step(rhs, y, k1, j, dt)
         if (k + 1) % every == 0:
-            if not np.all(np.isfinite(y)):
-                raise ConvergenceError(
-                    f"the state became non-finite by t = {(k + 1) * dt:g} s: the time step "
-                    f"dt = {dt:g} s is too large for this problem, or a load blew up"
-                )
-            if cancel is not None and cancel():
-                raise SimulationCancelled(
-                    f"simulation cancelled at t = {(k + 1) * dt:g} s of {n_steps * dt:g} s"
-                )
-            if progress is not None:
-                progress((k + 1) / n_steps, f"step {k + 1} of {n_steps}")
+            _checkpoint(y, k + 1, n_steps, dt, progress, cancel)
     ys[n_steps] = y
     dys[n_steps] = rhs(y, 2 * n_steps)
+    _finish(y, n_steps, dt, every, progress)
+    return ys, dys
+
+
+def _rk4_step(rhs: Rhs, y: FloatArray, k1: FloatArray, j: int, dt: float) -> FloatArray:
+    """One classical RK4 step from ``y`` with its slope ``k1``; ``j`` indexes the half steps."""
+    h2, h6 = 0.5 * dt, dt / 6.0
+    k2 = rhs(y + h2 * k1, j + 1)
+    k3 = rhs(y + h2 * k2, j + 1)
+    k4 = rhs(y + dt * k3, j + 2)
+    return y + h6 * (k1 + k4 + 2.0 * (k2 + k3))
+
+
+def _checkpoint(
+    y: FloatArray,
+    done: int,
+    n_steps: int,
+    dt: float,
+    progress: ProgressCallback | None,
+    cancel: CancelCheck | None,
+) -> None:
+    """Every ``every`` steps: a finite state, the cancel check, then the progress report."""
+    if not np.all(np.isfinite(y)):
+        raise ConvergenceError(
+            f"the state became non-finite by t = {done * dt:g} s: the time step "
+            f"dt = {dt:g} s is too large for this problem, or a load blew up"
+        )
+    if cancel is not None and cancel():
+        raise SimulationCancelled(
+            f"simulation cancelled at t = {done * dt:g} s of {n_steps * dt:g} s"
+        )
+    if progress is not None:
+        progress(done / n_steps, f"step {done} of {n_steps}")
+
+
+def _finish(
+    y: FloatArray, n_steps: int, dt: float, every: int, progress: ProgressCallback | None
+) -> None:
     if not np.all(np.isfinite(y)):
         raise ConvergenceError(f"the state became non-finite (dt = {dt:g} s too large?)")
     if progress is not None and n_steps % every != 0:
         progress(1.0, f"step {n_steps} of {n_steps}")
-    return ys, dys
 
 
 def hermite(ys: FloatArray, dys: FloatArray, dt: float, t: FloatArray) -> FloatArray:
@@ -162,36 +185,18 @@ def rk4_sampled(
     ys = np.empty((n_keep,) + y0.shape)
     rec = None if record is None else np.empty((n_keep, record_rows) + y0.shape[1:])
     y = np.array(y0, dtype=float)
-    h2, h6 = 0.5 * dt, dt / 6.0
     for k in range(n_steps):
         j = 2 * k
         if k % m == 0:
             ys[k // m] = y
             if rec is not None and record is not None:
                 rec[k // m] = record(j, y)
-        k1 = rhs(y, j)
-        k2 = rhs(y + h2 * k1, j + 1)
-        k3 = rhs(y + h2 * k2, j + 1)
-        k4 = rhs(y + dt * k3, j + 2)
-        y = y + h6 * (k1 + k4 + 2.0 * (k2 + k3))
+        y = _rk4_step(rhs, y, rhs(y, j), j, dt)
         if (k + 1) % every == 0:
-            if not np.all(np.isfinite(y)):
-                raise ConvergenceError(
-                    f"the state became non-finite by t = {(k + 1) * dt:g} s: the time step "
-                    f"dt = {dt:g} s is too large for this problem, or a load blew up"
-                )
-            if cancel is not None and cancel():
-                raise SimulationCancelled(
-                    f"simulation cancelled at t = {(k + 1) * dt:g} s of {n_steps * dt:g} s"
-                )
-            if progress is not None:
-                progress((k + 1) / n_steps, f"step {k + 1} of {n_steps}")
+            _checkpoint(y, k + 1, n_steps, dt, progress, cancel)
     if n_steps % m == 0:
         ys[-1] = y
         if rec is not None and record is not None:
             rec[-1] = record(2 * n_steps, y)
-    if not np.all(np.isfinite(y)):
-        raise ConvergenceError(f"the state became non-finite (dt = {dt:g} s too large?)")
-    if progress is not None and n_steps % every != 0:
-        progress(1.0, f"step {n_steps} of {n_steps}")
+    _finish(y, n_steps, dt, every, progress)
     return ys, rec
